@@ -1,0 +1,117 @@
+// The Simbody system built from a ModelDescription: one MobilizedBody per
+// joint (built out from ground), lock and prescribed-motion constraints per
+// coordinate, one CoordinateCoupler per enforced coupler, and gravity.
+// Coordinates keep the description's order; this class maps them to Simbody's
+// q and u indices.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "core/model/model_description.h"
+#include "core/model/topology.h"
+
+namespace kinesim {
+
+class Model {
+ public:
+  // Builds and realizes the topology. Throws kinesim::Error with the file and
+  // line of the element that cannot be built.
+  explicit Model(ModelDescription description);
+  ~Model();
+  Model(const Model&) = delete;
+  Model& operator=(const Model&) = delete;
+
+  const ModelDescription& getDescription() const { return description_; }
+  const std::string& getName() const { return description_.name; }
+
+  const SimTK::MultibodySystem& getSystem() const { return *system_; }
+  SimTK::MultibodySystem& updSystem() { return *system_; }
+  const SimTK::SimbodyMatterSubsystem& getMatter() const { return *matter_; }
+  SimTK::SimbodyMatterSubsystem& updMatter() { return *matter_; }
+  SimTK::GeneralForceSubsystem& updForces() { return *forces_; }
+  const SimTK::GeneralForceSubsystem& getForces() const { return *forces_; }
+
+  int getNumBodies() const { return static_cast<int>(description_.bodies.size()); }
+  int getNumCoordinates() const { return static_cast<int>(description_.coordinates.size()); }
+  int getNumMarkers() const { return static_cast<int>(description_.markers.size()); }
+  int getNumMuscles() const { return static_cast<int>(description_.muscles.size()); }
+
+  // Simbody handles for bodies (index 0 is ground) and coordinates.
+  SimTK::MobilizedBodyIndex getMobilizedBodyIndex(int body) const { return bodyMobod_[body]; }
+  const SimTK::MobilizedBody& getMobilizedBody(int body) const {
+    return matter_->getMobilizedBody(bodyMobod_[body]);
+  }
+  SimTK::MobilizedBodyIndex getCoordinateMobilizedBodyIndex(int c) const {
+    return coordinates_[c].mobod;
+  }
+  SimTK::MobilizerQIndex getCoordinateMobilizerQIndex(int c) const {
+    return coordinates_[c].mobilizerQ;
+  }
+  // Indices into the system's q and u vectors (valid for every state of this
+  // system; the tree has no quaternions, so q and u line up).
+  SimTK::QIndex getCoordinateQIndex(int c) const { return coordinates_[c].q; }
+  SimTK::UIndex getCoordinateUIndex(int c) const { return coordinates_[c].u; }
+  // The coordinate held by system q index i, or -1.
+  int findCoordinateForQIndex(int q) const;
+
+  // Coordinates in multibody-tree order (OpenSim's order for ID output).
+  const std::vector<int>& getCoordinatesInTreeOrder() const { return treeOrderCoordinates_; }
+  const std::vector<JointTreeEntry>& getJointTree() const { return tree_; }
+
+  // The lock constraint of a coordinate (enabled when locked), the coupler
+  // constraint of description coupler k (invalid if not enforced) and the
+  // prescribed-motion constraint (invalid if none).
+  SimTK::ConstraintIndex getLockConstraintIndex(int c) const { return coordinates_[c].lock; }
+  SimTK::ConstraintIndex getCouplerConstraintIndex(int k) const { return couplers_[k]; }
+  SimTK::ConstraintIndex getPrescribedConstraintIndex(int c) const {
+    return coordinates_[c].prescribed;
+  }
+  bool hasConstraints() const;
+
+  // The state OpenSim starts from (section 3.7): default q and u, locks on at
+  // their default values, then dependent coordinates assembled onto the
+  // constraints with every free coordinate kept at its default. Realized to
+  // Position. Copy it to work on.
+  const SimTK::State& getDefaultState() const { return defaultState_; }
+
+  SimTK::ForceIndex getGravityForceIndex() const { return gravityIndex_; }
+
+ private:
+  struct CoordinateMap {
+    SimTK::MobilizedBodyIndex mobod;
+    SimTK::MobilizerQIndex mobilizerQ;
+    SimTK::QIndex q;
+    SimTK::UIndex u;
+    SimTK::ConstraintIndex lock;
+    SimTK::ConstraintIndex prescribed;
+  };
+
+  void buildMobilizedBodies();
+  void buildConstraints();
+  void initializeDefaultState();
+
+  ModelDescription description_;
+  std::unique_ptr<SimTK::MultibodySystem> system_;
+  // Handles to subsystems the system owns.
+  std::unique_ptr<SimTK::SimbodyMatterSubsystem> matter_;
+  std::unique_ptr<SimTK::GeneralForceSubsystem> forces_;
+  SimTK::ForceIndex gravityIndex_;
+  std::vector<JointTreeEntry> tree_;
+  std::vector<SimTK::MobilizedBodyIndex> bodyMobod_;
+  std::vector<CoordinateMap> coordinates_;
+  std::vector<SimTK::ConstraintIndex> couplers_;
+  std::vector<int> treeOrderCoordinates_;
+  std::vector<int> qToCoordinate_;
+  SimTK::State defaultState_;
+};
+
+// Loads an .osim file into a built model (see readOsim for the options).
+struct OsimReadOptions;
+std::unique_ptr<Model> loadModel(const std::string& path);
+std::unique_ptr<Model> loadModel(const std::string& path, const OsimReadOptions& options);
+
+}  // namespace kinesim

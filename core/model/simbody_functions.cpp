@@ -1,0 +1,74 @@
+#include "core/model/simbody_functions.h"
+
+#include <array>
+
+namespace kinesim {
+
+namespace {
+
+// Copies a SimTK vector into a small stack array: these run inside Simbody's
+// realizations, so no heap allocation per call.
+constexpr int kMaxArgs = 8;
+
+class AxisFunction : public SimTK::Function {
+ public:
+  AxisFunction(FunctionPtr f, int n) : f_(std::move(f)), n_(n) {}
+  double calcValue(const SimTK::Vector& x) const override {
+    if (!f_) return 0;
+    std::array<double, kMaxArgs> a{};
+    for (int i = 0; i < n_; ++i) a[i] = x[i];
+    return f_->calcValue(a.data());
+  }
+  double calcDerivative(const SimTK::Array_<int>& d, const SimTK::Vector& x) const override {
+    if (!f_) return 0;
+    std::array<double, kMaxArgs> a{};
+    for (int i = 0; i < n_; ++i) a[i] = x[i];
+    return f_->calcDerivative(std::vector<int>(d.begin(), d.end()), a.data());
+  }
+  int getArgumentSize() const override { return n_; }
+  int getMaxDerivativeOrder() const override { return 2; }
+
+ private:
+  FunctionPtr f_;
+  int n_;
+};
+
+class CouplerFunction : public SimTK::Function {
+ public:
+  CouplerFunction(FunctionPtr f, int n, double scale) : f_(std::move(f)), n_(n), scale_(scale) {}
+  double calcValue(const SimTK::Vector& x) const override {
+    std::array<double, kMaxArgs> a{};
+    for (int i = 0; i < n_; ++i) a[i] = x[i];
+    return scale_ * f_->calcValue(a.data()) - x[n_];
+  }
+  double calcDerivative(const SimTK::Array_<int>& d, const SimTK::Vector& x) const override {
+    // Derivatives involving the dependent argument: d/dq_dep = -1, all
+    // higher ones 0.
+    for (int i : d)
+      if (i == n_) return d.size() == 1 ? -1.0 : 0.0;
+    std::array<double, kMaxArgs> a{};
+    for (int i = 0; i < n_; ++i) a[i] = x[i];
+    return scale_ * f_->calcDerivative(std::vector<int>(d.begin(), d.end()), a.data());
+  }
+  int getArgumentSize() const override { return n_ + 1; }
+  int getMaxDerivativeOrder() const override { return 2; }
+
+ private:
+  FunctionPtr f_;
+  int n_;
+  double scale_;
+};
+
+}  // namespace
+
+SimTK::Function* makeAxisFunction(FunctionPtr f, int numArguments) {
+  return new AxisFunction(std::move(f), numArguments);
+}
+
+SimTK::Function* makeCouplerFunction(FunctionPtr f, int numIndependent, double scale) {
+  return new CouplerFunction(std::move(f), numIndependent, scale);
+}
+
+SimTK::Function* makeTimeFunction(FunctionPtr f) { return new AxisFunction(std::move(f), 1); }
+
+}  // namespace kinesim

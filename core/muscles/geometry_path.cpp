@@ -1,0 +1,205 @@
+#include "core/muscles/geometry_path.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <Eigen/Dense>
+
+#include "core/kinematics/kinematics.h"
+
+namespace kinesim {
+
+namespace {
+
+// A moving point's location in its frame: each axis's function of its
+// coordinate clamped to the coordinate's range (0 when no coordinate).
+SimTK::Vec3 calcMovingLocation(const Model& model, const SimTK::State& s,
+                               const PathPointDescription& p) {
+  const ModelDescription& m = model.getDescription();
+  SimTK::Vec3 r;
+  for (int k = 0; k < 3; ++k) {
+    double x = 0;
+    const int c = p.locationCoordinates[k];
+    if (c >= 0) {
+      const CoordinateDescription& cd = m.coordinates[c];
+      x = std::clamp(getCoordinateValue(model, s, c), cd.rangeMin, cd.rangeMax);
+    }
+    r[k] = p.locationFunctions[k]->calcValue(x);
+  }
+  return r;
+}
+
+// d(location in frame)/dq_k for axis k, at the unclamped q (OpenSim's rule).
+double calcMovingDerivative(const Model& model, const SimTK::State& s,
+                            const PathPointDescription& p, int k) {
+  const int c = p.locationCoordinates[k];
+  if (c < 0) return 0;
+  return p.locationFunctions[k]->calcDerivative1(getCoordinateValue(model, s, c));
+}
+
+bool isActive(const Model& model, const SimTK::State& s, const PathPointDescription& p) {
+  if (p.type != PathPointType::Conditional) return true;
+  if (p.coordinate < 0) return false;
+  const double q = getCoordinateValue(model, s, p.coordinate);
+  return q >= p.rangeMin - 1e-5 && q <= p.rangeMax + 1e-5;
+}
+
+}  // namespace
+
+void calcActivePathPoints(const Model& model, const SimTK::State& s,
+                          const GeometryPathDescription& path, std::vector<ActivePathPoint>& out) {
+  out.clear();
+  for (size_t i = 0; i < path.points.size(); ++i) {
+    const PathPointDescription& p = path.points[i];
+    if (!isActive(model, s, p)) continue;
+    ActivePathPoint a;
+    a.pointIndex = static_cast<int>(i);
+    a.body = p.frame.body;
+    const SimTK::Vec3 inFrame =
+        p.type == PathPointType::Moving ? calcMovingLocation(model, s, p) : p.location;
+    a.locationInBody = p.frame.X_BF * inFrame;
+    a.locationInGround = model.getMobilizedBody(a.body).getBodyTransform(s) * a.locationInBody;
+    out.push_back(a);
+  }
+}
+
+double calcPathLength(const Model& model, const SimTK::State& s,
+                      const GeometryPathDescription& path) {
+  std::vector<ActivePathPoint> pts;
+  calcActivePathPoints(model, s, path, pts);
+  double length = 0;
+  for (size_t i = 1; i < pts.size(); ++i)
+    length += (pts[i].locationInGround - pts[i - 1].locationInGround).norm();
+  return length;
+}
+
+double calcPathLengtheningSpeed(const Model& model, const SimTK::State& s,
+                                const GeometryPathDescription& path) {
+  std::vector<ActivePathPoint> pts;
+  calcActivePathPoints(model, s, path, pts);
+  std::vector<SimTK::Vec3> vel(pts.size());
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const SimTK::MobilizedBody& mb = model.getMobilizedBody(pts[i].body);
+    vel[i] = mb.findStationVelocityInGround(s, pts[i].locationInBody);
+    const PathPointDescription& p = path.points[pts[i].pointIndex];
+    if (p.type == PathPointType::Moving) {
+      // The point also slides on its body: add R_GF * d(r_F)/dt.
+      SimTK::Vec3 rdotF;
+      for (int k = 0; k < 3; ++k) {
+        const int c = p.locationCoordinates[k];
+        rdotF[k] = c < 0 ? 0 : calcMovingDerivative(model, s, p, k) * getCoordinateSpeed(model, s, c);
+      }
+      const SimTK::Rotation R_GF = mb.getBodyRotation(s) * p.frame.X_BF.R();
+      vel[i] += R_GF * rdotF;
+    }
+  }
+  double speed = 0;
+  for (size_t i = 1; i < pts.size(); ++i) {
+    const SimTK::Vec3 d = pts[i].locationInGround - pts[i - 1].locationInGround;
+    const SimTK::Vec3 dv = vel[i] - vel[i - 1];
+    const double dist = d.norm();
+    speed += dist < SimTK::Eps ? dv.norm() : SimTK::dot(dv, d) / dist;
+  }
+  return speed;
+}
+
+void addInPathForces(const Model& model, const SimTK::State& s,
+                     const GeometryPathDescription& path, double tension,
+                     SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                     SimTK::Vector& mobilityForces) {
+  std::vector<ActivePathPoint> pts;
+  calcActivePathPoints(model, s, path, pts);
+  const SimTK::SimbodyMatterSubsystem& matter = model.getMatter();
+  // A moving point pulled by force F (in ground) also pushes on its
+  // coordinates: generalized force (R_GF * dr_F/dq_k) . F on q_k.
+  auto addMovingPointForce = [&](const ActivePathPoint& a, const SimTK::Vec3& F) {
+    const PathPointDescription& p = path.points[a.pointIndex];
+    if (p.type != PathPointType::Moving) return;
+    const SimTK::Rotation R_GF =
+        model.getMobilizedBody(a.body).getBodyRotation(s) * p.frame.X_BF.R();
+    for (int k = 0; k < 3; ++k) {
+      const int c = p.locationCoordinates[k];
+      if (c < 0) continue;
+      SimTK::Vec3 dr(0);
+      dr[k] = calcMovingDerivative(model, s, p, k);
+      mobilityForces[model.getCoordinateUIndex(c)] += SimTK::dot(R_GF * dr, F);
+    }
+  };
+  for (size_t i = 0; i + 1 < pts.size(); ++i) {
+    const ActivePathPoint& a = pts[i];
+    const ActivePathPoint& b = pts[i + 1];
+    const SimTK::Vec3 d = b.locationInGround - a.locationInGround;
+    const double dist = d.norm();
+    if (dist < SimTK::Eps) continue;
+    const SimTK::Vec3 F = (tension / dist) * d;
+    // As OpenSim: only segments that cross bodies apply forces, and a moving
+    // point at either end of such a segment also pushes its coordinates.
+    if (a.body == b.body) continue;
+    matter.addInStationForce(s, model.getMobilizedBodyIndex(a.body), a.locationInBody, F,
+                             bodyForces);
+    matter.addInStationForce(s, model.getMobilizedBodyIndex(b.body), b.locationInBody, -F,
+                             bodyForces);
+    addMovingPointForce(a, F);
+    addMovingPointForce(b, -F);
+  }
+}
+
+SimTK::Vector calcCouplingVector(const Model& model, const SimTK::State& s, int coordinate) {
+  const ModelDescription& m = model.getDescription();
+  const int nu = s.getNU();
+  // Rows of the velocity constraint matrix G (G u = 0) of every enforced
+  // constraint; the coordinate of interest is unlocked first, as OpenSim does.
+  std::vector<Eigen::VectorXd> rows;
+  for (int c = 0; c < model.getNumCoordinates(); ++c) {
+    const CoordinateDescription& cd = m.coordinates[c];
+    if (c == coordinate) continue;
+    if (cd.locked || (cd.prescribed && cd.prescribedFunction)) {
+      Eigen::VectorXd r = Eigen::VectorXd::Zero(nu);
+      r[model.getCoordinateUIndex(c)] = 1;
+      rows.push_back(r);
+    }
+  }
+  for (const CouplerDescription& cp : m.couplers) {
+    if (!cp.enforced) continue;
+    double x[8] = {0};
+    const int ni = static_cast<int>(std::min<size_t>(cp.independentCoordinates.size(), 8));
+    for (int i = 0; i < ni; ++i) x[i] = getCoordinateValue(model, s, cp.independentCoordinates[i]);
+    Eigen::VectorXd r = Eigen::VectorXd::Zero(nu);
+    r[model.getCoordinateUIndex(cp.dependentCoordinate)] = 1;
+    for (int i = 0; i < ni; ++i)
+      r[model.getCoordinateUIndex(cp.independentCoordinates[i])] -=
+          cp.scaleFactor * cp.function->calcDerivative({i}, x);
+    rows.push_back(r);
+  }
+  // Project the unit speed of the coordinate onto G's null space (what
+  // Simbody's projectU does with unit weights), then normalize it so the
+  // coordinate's own entry is 1.
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(nu);
+  u[model.getCoordinateUIndex(coordinate)] = 1;
+  if (!rows.empty()) {
+    Eigen::MatrixXd G(rows.size(), nu);
+    for (size_t i = 0; i < rows.size(); ++i) G.row(i) = rows[i].transpose();
+    const Eigen::VectorXd lambda = (G * G.transpose()).completeOrthogonalDecomposition().solve(G * u);
+    u -= G.transpose() * lambda;
+  }
+  const double own = u[model.getCoordinateUIndex(coordinate)];
+  SimTK::Vector out(nu, 0.0);
+  if (std::fabs(own) > SimTK::SignificantReal)
+    for (int i = 0; i < nu; ++i) out[i] = u[i] / own;
+  return out;
+}
+
+double calcMomentArm(const Model& model, const SimTK::State& s,
+                     const GeometryPathDescription& path, int coordinate) {
+  const SimTK::SimbodyMatterSubsystem& matter = model.getMatter();
+  SimTK::Vector_<SimTK::SpatialVec> bodyForces(matter.getNumBodies(), SimTK::SpatialVec(0));
+  SimTK::Vector mobilityForces(s.getNU(), 0.0);
+  addInPathForces(model, s, path, 1.0, bodyForces, mobilityForces);
+  SimTK::Vector f;
+  matter.multiplyBySystemJacobianTranspose(s, bodyForces, f);
+  f += mobilityForces;
+  const SimTK::Vector C = calcCouplingVector(model, s, coordinate);
+  return ~C * f;
+}
+
+}  // namespace kinesim

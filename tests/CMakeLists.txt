@@ -1,0 +1,46 @@
+# GoogleTest through ctest. One test file mirrors each source file:
+# core/io/trc.cpp is tested by tests/core/io/trc_test.cpp. Files are globbed so
+# adding a test file needs no edit here.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Paths the tests read: the project's own shipped files and ../shared.
+set(KINESIM_TEST_DEFINES
+  KINESIM_SOURCE_DIR="${KINESIM_SOURCE_DIR}"
+  KINESIM_SHARED_DIR="${KINESIM_SHARED_DIR}"
+  KINESIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
+
+function(kinesim_add_test_suite name)
+  cmake_parse_arguments(ARG "" "" "GLOBS;LIBS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARG_GLOBS})
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources} "${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp")
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE ${KINESIM_TEST_DEFINES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main kinesim_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" PROPERTIES TIMEOUT 600)
+endfunction()
+
+kinesim_add_test_suite(core_io_tests
+  GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/core/io/*_test.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/core/log_test.cpp"
+  LIBS kinesim_base)
+kinesim_add_test_suite(core_functions_tests
+  GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/core/functions/*_test.cpp"
+  LIBS kinesim_functions)
+kinesim_add_test_suite(core_geometry_tests
+  GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/core/geometry/*_test.cpp"
+  LIBS kinesim_geometry)
+kinesim_add_test_suite(core_model_tests
+  GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/core/model/*_test.cpp"
+        "${CMAKE_CURRENT_SOURCE_DIR}/core/kinematics/*_test.cpp"
+        "${CMAKE_CURRENT_SOURCE_DIR}/core/muscles/*_test.cpp"
+  LIBS kinesim_model)
+kinesim_add_test_suite(tools_tests
+  GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.cpp"
+  LIBS kinesim_tools)
+kinesim_add_test_suite(regression_tests
+  GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/regression/*_test.cpp"
+  LIBS kinesim_tools)

@@ -1,0 +1,62 @@
+#include "support/test_paths.h"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace kinesim::test {
+
+std::string getSourcePath(const std::string& relative) {
+  return std::string(KINESIM_SOURCE_DIR) + "/" + relative;
+}
+
+std::string getSharedPath(const std::string& relative) {
+  return std::string(KINESIM_SHARED_DIR) + "/" + relative;
+}
+
+std::string makeOutputDir(const std::string& name) {
+  const std::filesystem::path dir =
+      std::filesystem::path(KINESIM_BINARY_DIR) / "test_outputs" / name;
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void writeFile(const std::string& path, const std::string& content) {
+  std::ofstream out(path, std::ios::binary);
+  out << content;
+}
+
+LogCapture::LogCapture()
+    : sink_(
+          [this](LogLevel level, const std::string& m) {
+            std::lock_guard<std::mutex> lock(mutex_);
+            messages_.push_back(std::string("[") + getLogLevelName(level) + "] " + m);
+          },
+          LogLevel::Debug) {}
+
+std::vector<std::string> LogCapture::getMessages() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return messages_;
+}
+
+std::string LogCapture::getText() const {
+  std::string out;
+  for (const auto& m : getMessages()) out += m + "\n";
+  return out;
+}
+
+bool LogCapture::contains(const std::string& needle) const {
+  return getText().find(needle) != std::string::npos;
+}
+
+}  // namespace kinesim::test

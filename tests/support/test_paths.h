@@ -1,0 +1,33 @@
+// Where tests find their inputs, and a log capture for asserting messages.
+#pragma once
+
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "core/log.h"
+
+namespace kinesim::test {
+
+std::string getSourcePath(const std::string& relative);  // under the project
+std::string getSharedPath(const std::string& relative);  // under ../shared
+// A fresh, empty folder under the build tree for this test's outputs.
+std::string makeOutputDir(const std::string& name);
+std::string readFile(const std::string& path);
+void writeFile(const std::string& path, const std::string& content);
+
+// Captures log messages while alive.
+class LogCapture {
+ public:
+  LogCapture();
+  std::vector<std::string> getMessages() const;
+  std::string getText() const;  // messages joined with newlines
+  bool contains(const std::string& needle) const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<std::string> messages_;
+  log::ScopedSink sink_;
+};
+
+}  // namespace kinesim::test
