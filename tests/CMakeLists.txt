@@ -12,7 +12,7 @@ set(KINESIM_TEST_DEFINES
 
 function(kinesim_add_test_suite name)
   cmake_parse_arguments(ARG "" "" "GLOBS;LIBS" ${ARGN})
-  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${ARG_GLOBS})
+  file(GLOB sources CONFIGURE_DEPENDS ${ARG_GLOBS})
   if(NOT sources)
     return()
   endif()
@@ -38,9 +38,26 @@ kinesim_add_test_suite(core_model_tests
         "${CMAKE_CURRENT_SOURCE_DIR}/core/kinematics/*_test.cpp"
         "${CMAKE_CURRENT_SOURCE_DIR}/core/muscles/*_test.cpp"
   LIBS kinesim_model)
-kinesim_add_test_suite(tools_tests
+kinesim_add_test_suite(tools_common_tests
   GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.cpp"
-  LIBS kinesim_tools)
+  LIBS kinesim_tool_common)
+if(TARGET kinesim_tool_ik)
+  kinesim_add_test_suite(tools_ik_tests
+    GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/tools/ik/*_test.cpp"
+    LIBS kinesim_tool_ik)
+endif()
+if(TARGET kinesim_tool_id)
+  kinesim_add_test_suite(tools_id_tests
+    GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/tools/id/*_test.cpp"
+    LIBS kinesim_tool_id)
+endif()
+if(TARGET kinesim_tool_forward)
+  kinesim_add_test_suite(tools_forward_tests
+    GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/tools/forward/*_test.cpp"
+    LIBS kinesim_tool_forward)
+endif()
+# Regression tests compare whole tool runs with OpenSim's own outputs
+# (../shared/reference), one file per area.
 kinesim_add_test_suite(regression_tests
   GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/regression/*_test.cpp"
   LIBS kinesim_tools)

@@ -36,6 +36,12 @@ namespace {
 // one to three); more falls back to the heap.
 constexpr int kStackArguments = 8;
 
+// The number of entries of x. Vector::size() asserts its way through three
+// out-of-line calls in Debian's assert-enabled Simbody; one is enough.
+int getLength(const SimTK::Vector& x) {
+  return static_cast<int>(x.SimTK::MatrixBase<double>::nelt());
+}
+
 // Copies the first n entries of a SimTK::Vector into contiguous storage.
 class ArgumentBuffer {
  public:
@@ -87,9 +93,9 @@ class SimbodyFunctionAdapter final : public SimTK::Function_<double> {
 
  private:
   void checkArguments(const SimTK::Vector& x) const {
-    if (x.size() < ownArguments_) {
+    if (ownArguments_ > 0 && getLength(x) < ownArguments_) {
       throw Error(f_->getTypeName() + " expects " + std::to_string(ownArguments_) +
-                  " arguments but Simbody passed " + std::to_string(x.size()) + ".");
+                  " arguments but Simbody passed " + std::to_string(getLength(x)) + ".");
     }
   }
 

@@ -1,6 +1,6 @@
-// Bone meshes: loading .vtp (ascii, base64-binary and zlib-compressed, as VTK
-// writes them), .obj and .stl into SimTK::PolygonalMesh, and finding mesh
-// files the way OpenSim does.
+// Bone meshes: loading .vtp (ascii, binary and appended, zlib-compressed or
+// not, as VTK writes them), .obj and .stl into SimTK::PolygonalMesh, and
+// finding mesh files the way OpenSim does.
 #pragma once
 
 #include <string>

@@ -134,7 +134,7 @@ void checkObjFaces(const std::string& path, const std::string& text) {
 bool checkBinaryStl(const std::string& path, const std::string& data) {
   if (data.size() < 84) return false;
   uint32_t faces = 0;
-  std::memcpy(&faces, data.data() + 80, 4);  // little-endian, as the format is
+  std::memcpy(&faces, data.data() + 80, 4);             // little-endian, as the format is
   if (84 + 50ull * faces != data.size()) return false;  // Simbody will try it as ascii
   for (uint32_t f = 0; f < faces; ++f) {
     const char* record = data.data() + 84 + 50ull * f;

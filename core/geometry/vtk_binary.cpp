@@ -37,8 +37,9 @@ std::string decodeCompressed(std::string_view stored, const VtkBinaryLayout& lay
     throw Error("the compression header is cut short (" + std::to_string(stored.size()) +
                 " bytes; the file is truncated?).");
   }
-  auto word = [&](size_t i) { return readVtkWord(stored.data() + i * ws, layout.headerWordSize,
-                                                 layout.bigEndian); };
+  auto word = [&](size_t i) {
+    return readVtkWord(stored.data() + i * ws, layout.headerWordSize, layout.bigEndian);
+  };
   const unsigned long long numBlocks = word(0);
   const unsigned long long blockSize = word(1);
   const unsigned long long lastSize = word(2);
@@ -47,7 +48,8 @@ std::string decodeCompressed(std::string_view stored, const VtkBinaryLayout& lay
                 " blocks but the data is too short for that (file truncated or header "
                 "corrupt).");
   }
-  if (numBlocks > 0 && blockSize == 0) throw Error("the compression header gives a block size of 0.");
+  if (numBlocks > 0 && blockSize == 0)
+    throw Error("the compression header gives a block size of 0.");
   if (lastSize > blockSize) {
     throw Error("the compression header's last block (" + std::to_string(lastSize) +
                 " bytes) is larger than its block size (" + std::to_string(blockSize) + ").");
@@ -58,8 +60,8 @@ std::string decodeCompressed(std::string_view stored, const VtkBinaryLayout& lay
   for (unsigned long long b = 0; b < numBlocks; ++b) {
     compressedSizes[b] = word(3 + b);
     if (compressedSizes[b] > stored.size() - dataStart - totalCompressed) {
-      throw Error("compressed block " + std::to_string(b + 1) + " of " +
-                  std::to_string(numBlocks) + " runs past the end of the data (file truncated?).");
+      throw Error("compressed block " + std::to_string(b + 1) + " of " + std::to_string(numBlocks) +
+                  " runs past the end of the data (file truncated?).");
     }
     totalCompressed += compressedSizes[b];
   }
@@ -87,12 +89,12 @@ std::string decodeCompressed(std::string_view stored, const VtkBinaryLayout& lay
                               reinterpret_cast<const Bytef*>(stored.data() + in),
                               static_cast<uLong>(compressedSizes[b]));
     if (rc != Z_OK || got != want) {
-      throw Error("zlib block " + std::to_string(b + 1) + " of " + std::to_string(numBlocks) +
-                  " cannot be inflated: " +
-                  (rc != Z_OK ? describeZlibError(rc)
-                              : "it holds " + std::to_string(got) + " bytes, not " +
-                                    std::to_string(want)) +
-                  ".");
+      throw Error(
+          "zlib block " + std::to_string(b + 1) + " of " + std::to_string(numBlocks) +
+          " cannot be inflated: " +
+          (rc != Z_OK ? describeZlibError(rc)
+                      : "it holds " + std::to_string(got) + " bytes, not " + std::to_string(want)) +
+          ".");
     }
     in += compressedSizes[b];
     at += want;
@@ -120,8 +122,8 @@ std::string decodeVtkBinaryArray(std::string_view stored, const VtkBinaryLayout&
     throw Error("the array's byte-count header is missing (" + std::to_string(stored.size()) +
                 " bytes; the file is truncated?).");
   }
-  const unsigned long long count = readVtkWord(stored.data(), layout.headerWordSize,
-                                               layout.bigEndian);
+  const unsigned long long count =
+      readVtkWord(stored.data(), layout.headerWordSize, layout.bigEndian);
   if (count > stored.size() - ws) {
     throw Error("the array header says " + std::to_string(count) + " bytes follow but only " +
                 std::to_string(stored.size() - ws) + " do (file truncated or header corrupt).");

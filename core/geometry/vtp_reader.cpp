@@ -33,9 +33,9 @@ struct ScalarType {
   bool isSigned;
 };
 constexpr ScalarType kScalarTypes[] = {
-    {"Int8", 1, false, true},     {"UInt8", 1, false, false},  {"Int16", 2, false, true},
-    {"UInt16", 2, false, false},  {"Int32", 4, false, true},   {"UInt32", 4, false, false},
-    {"Int64", 8, false, true},    {"UInt64", 8, false, false}, {"Float32", 4, true, true},
+    {"Int8", 1, false, true},    {"UInt8", 1, false, false},  {"Int16", 2, false, true},
+    {"UInt16", 2, false, false}, {"Int32", 4, false, true},   {"UInt32", 4, false, false},
+    {"Int64", 8, false, true},   {"UInt64", 8, false, false}, {"Float32", 4, true, true},
     {"Float64", 8, true, true},
 };
 
@@ -131,8 +131,7 @@ class VtpReader {
   bool isPlainAscii(const XMLElement* polys, const ArrayRef& points) const;
   std::string getBytes(const ArrayRef& a) const;
   std::vector<double> readReals(const ArrayRef& a, int64_t count, const std::string& why) const;
-  std::vector<int64_t> readIndices(const ArrayRef& a, int64_t count,
-                                   const std::string& why) const;
+  std::vector<int64_t> readIndices(const ArrayRef& a, int64_t count, const std::string& why) const;
   std::vector<int64_t> readOffsets(const ArrayRef& a, int64_t count, const char* cell) const;
   std::vector<int64_t> readConnectivity(const ArrayRef& a, const std::vector<int64_t>& offsets,
                                         int64_t numPoints) const;
@@ -141,7 +140,7 @@ class VtpReader {
   const std::string& text_;
   std::string xmlText_;  // text_ without the appended data, when it has some
   bool hasAppended_ = false;
-  std::string_view appended_;  // the bytes after AppendedData's '_'
+  std::string_view appended_;             // the bytes after AppendedData's '_'
   std::vector<int64_t> appendedOffsets_;  // of every appended DataArray, sorted
   xml::Document doc_;
   VtkBinaryLayout layout_;
@@ -186,8 +185,7 @@ void VtpReader::readRootAttributes(const XMLElement* root) {
   if (order && std::strcmp(order, "BigEndian") == 0) {
     layout_.bigEndian = true;
   } else if (order && std::strcmp(order, "LittleEndian") != 0) {
-    fail(root, std::string("has byte_order='") + order +
-                   "'; expected LittleEndian or BigEndian.");
+    fail(root, std::string("has byte_order='") + order + "'; expected LittleEndian or BigEndian.");
   }
   const char* header = root->Attribute("header_type");
   if (header && std::strcmp(header, "UInt64") == 0) {
@@ -310,8 +308,8 @@ std::string VtpReader::getBytes(const ArrayRef& a) const {
     }
     if (static_cast<uint64_t>(offset) > appended_.size()) {
       fail(a.element, "has offset " + std::to_string(offset) +
-                          ", past the end of <AppendedData> (" +
-                          std::to_string(appended_.size()) + " characters; file truncated?).");
+                          ", past the end of <AppendedData> (" + std::to_string(appended_.size()) +
+                          " characters; file truncated?).");
     }
     isBase64 = appendedEncoding_ == "base64";
     // base64 offsets count characters and each array is encoded on its own,
@@ -335,8 +333,8 @@ std::vector<double> VtpReader::readReals(const ArrayRef& a, int64_t count,
   if (a.format == Format::Ascii) {
     const char* text = a.element->GetText();
     out = parseAsciiValues<double>(text ? text : "", [&](std::string_view word, size_t i) {
-      fail(a.element, "value " + std::to_string(i + 1) + " '" + std::string(word) +
-                          "' is not a number.");
+      fail(a.element,
+           "value " + std::to_string(i + 1) + " '" + std::string(word) + "' is not a number.");
     });
   } else {
     const std::string bytes = getBytes(a);
@@ -402,8 +400,7 @@ std::vector<int64_t> VtpReader::readOffsets(const ArrayRef& a, int64_t count,
     }
     if (offsets[i] - previous < 3) {
       fail(a.element, std::string(cell) + " " + std::to_string(i + 1) + " has " +
-                          std::to_string(offsets[i] - previous) +
-                          " points; it needs at least 3.");
+                          std::to_string(offsets[i] - previous) + " points; it needs at least 3.");
     }
     previous = offsets[i];
   }
@@ -413,13 +410,12 @@ std::vector<int64_t> VtpReader::readOffsets(const ArrayRef& a, int64_t count,
 std::vector<int64_t> VtpReader::readConnectivity(const ArrayRef& a,
                                                  const std::vector<int64_t>& offsets,
                                                  int64_t numPoints) const {
-  std::vector<int64_t> c = readIndices(a, offsets.empty() ? 0 : offsets.back(),
-                                       "the last offset");
+  std::vector<int64_t> c = readIndices(a, offsets.empty() ? 0 : offsets.back(), "the last offset");
   for (size_t i = 0; i < c.size(); ++i) {
     if (c[i] < 0 || c[i] >= numPoints) {
       fail(a.element, "entry " + std::to_string(i + 1) + " is point " + std::to_string(c[i]) +
-                          ", but there are " + std::to_string(numPoints) +
-                          " points (0 to " + std::to_string(numPoints - 1) + ").");
+                          ", but there are " + std::to_string(numPoints) + " points (0 to " +
+                          std::to_string(numPoints - 1) + ").");
     }
   }
   return c;

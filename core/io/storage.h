@@ -9,8 +9,23 @@
 
 namespace kinesim {
 
-// Reads either format. Metadata "inDegrees" is "yes"/"no" as the file says
-// (a version-less .mot is always in degrees, as OpenSim reads it).
+// Reads either format; throws kinesim::Error "<file>:<line>: ..." for input
+// that is not a valid storage file (never crashes on garbage).
+// - Header key=value lines (and SIMM "key value" lines: datarows, range, ...)
+//   become metadata; the first other line is the name, later ones the
+//   description (blank lines included, so a file is written back unchanged).
+//   The SIMM block of a *_states_degrees.mot is metadata, not description.
+// - Metadata "inDegrees" is "yes"/"no" (yes/y in the file mean yes; a
+//   version-less .mot is always in degrees, as OpenSim reads it).
+// - Legacy files must give nRows and nColumns, and must have exactly that
+//   many rows and labels; every row must have one value per label. version=3
+//   files are read to the end (nRows not checked) and must be DataType=double.
+// - The labels must start with "time". Exception: a version-less SIMM file
+//   with a `range` line and no time column gets times spread over the range.
+// - A second label line right after the first (OpenSim 4.6 CMC's damaged
+//   *_states.sto) is taken as the real one, with a warning; nRows/nColumns
+//   are then ignored.
+// - Numbers: nan, -nan, inf, Infinity, -0 are read as such.
 Table readStorage(const std::string& path);
 Table parseStorage(const std::string& text, const std::string& pathForMessages);
 
@@ -19,10 +34,16 @@ struct StorageWriteOptions {
   bool simmHeader = false;  // the SIMM block of *_states_degrees.mot
 };
 
-// Writes the legacy version-1 format exactly as OpenSim's Storage does:
-// name line, version=1, nRows, nColumns, inDegrees, description, endheader,
-// labels, then rows. Written to a temporary file in the same folder, then
-// renamed into place, so a failure never leaves a half-written file.
+// Writes the legacy version-1 format exactly as OpenSim's Storage does
+// (byte-identical to OpenSim 4.6's outputs): name line, version=1, nRows,
+// nColumns (time included), inDegrees, the optional SIMM block, description
+// lines, endheader, tab-separated labels, then rows of "%{8+p}.{p}lf" numbers
+// separated by tabs, '\n' line ends. Other metadata is not written (Storage
+// does not either). Formatting does not depend on the C locale. Throws
+// kinesim::Error for tables that could not be read back (labels with spaces,
+// a description line "endheader", ...). writeStorage writes to a temporary
+// file in the same folder, then renames it into place, so a failure never
+// leaves a half-written file.
 void writeStorage(const std::string& path, const Table& table,
                   const StorageWriteOptions& options = {});
 std::string formatStorage(const Table& table, const StorageWriteOptions& options = {});

@@ -1,6 +1,6 @@
 // .trc reader and writer. The reader works on one buffer with string_views and
-// std::from_chars (no iostreams, no per-field allocation), so a 100,000-frame
-// file reads in well under a second. Layout and rules: section 6.1 of the
+// std::from_chars (no iostreams, no per-field allocation, no locale), so a
+// 100,000-frame file of 41 markers reads in about a second. Layout and rules: section 6.1 of the
 // OpenSim reference; where OpenSim is silent or lax we check more and say
 // exactly what is wrong and where.
 #include "core/io/trc.h"
@@ -10,7 +10,9 @@
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <string_view>
 #include <unordered_map>
+#include <vector>
 
 #include "core/error.h"
 #include "core/io/file_util.h"
@@ -206,7 +208,7 @@ class TrcParser {
     out.sourcePath = path_;
     readHeader(out);
     readNames(out);
-    readComponentLabels(out);
+    readComponentLabels();
     readRows(out);
     return out;
   }
@@ -285,7 +287,7 @@ class TrcParser {
     }
   }
 
-  void readComponentLabels(const MarkerData&) {
+  void readComponentLabels() {
     const std::string_view line = nextHeaderLine("the component labels (X1 Y1 Z1 ...)");
     const auto labels = getNonEmptyFields(line);
     const size_t expected = 3 * static_cast<size_t>(numMarkers_);

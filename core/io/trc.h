@@ -35,11 +35,23 @@ struct MarkerData {
 // spellings), or throws kinesim::Error naming the file and the unit.
 double getLengthUnitScale(const std::string& units, const std::string& pathForMessages);
 
-// Throws kinesim::Error naming the file, the line and what is wrong.
+// Throws kinesim::Error "<file>:<line>: what is wrong; what to do" for any
+// input that is not a valid .trc (never crashes on garbage). Beyond OpenSim's
+// reader it also checks NumFrames against the rows, that times increase, that
+// marker names are unique, and it reads a last marker written as trailing
+// empty fields as missing. A marker is missing (NaN x3) if any of its fields
+// is empty or NaN; any other text that is not a number is an error. Blank
+// lines are skipped anywhere after the header. Frame# is not checked (-1 in
+// frameNumbers where it is not a whole number).
 MarkerData readTrc(const std::string& path);
 MarkerData parseTrc(const std::string& text, const std::string& pathForMessages);
 
-// Writes in the given units (positions are converted from metres).
+// Writes OpenSim's layout in the given units (positions are converted from
+// metres) with 16 significant digits, atomically (temp file + rename).
+// NumFrames, NumMarkers and Units are computed; the other header values come
+// from `metadata` or OpenSim's defaults (DataRate derived from the times if
+// absent). A missing marker is written as three empty fields. The first line
+// is `headerLine`, or "PathFileType 4 (X/Y/Z) <file name>" if it is empty.
 void writeTrc(const std::string& path, const MarkerData& data, const std::string& units = "mm");
 
 }  // namespace kinesim

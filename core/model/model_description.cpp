@@ -98,6 +98,12 @@ int ModelDescription::getNumMeshesFound() const {
   return n;
 }
 
+bool ModelDescription::isFullyLoaded() const {
+  for (const UnsupportedComponent& u : unsupported)
+    if (u.affectsDynamics) return false;
+  return true;
+}
+
 int ModelDescription::getNumOpenSimStateVariables() const {
   return 2 * static_cast<int>(coordinates.size()) + 2 * static_cast<int>(muscles.size());
 }

@@ -227,6 +227,46 @@ struct CoordinateActuatorDescription {
   int xmlLine = 0;
 };
 
+// A path actuator: tension = control * optimalForce along its path.
+struct PathActuatorDescription {
+  std::string name;
+  GeometryPathDescription path;
+  double optimalForce = 1;
+  double minControl = -SimTK::Infinity;
+  double maxControl = SimTK::Infinity;
+  bool appliesForce = true;
+  int xmlLine = 0;
+};
+
+// A passive spring along a path: tension = stiffness * max(0, L - resting)
+// * (1 + dissipation * dL/dt).
+struct PathSpringDescription {
+  std::string name;
+  GeometryPathDescription path;
+  double restingLength = 0;
+  double stiffness = 0;
+  double dissipation = 0;
+  bool appliesForce = true;
+  int xmlLine = 0;
+};
+
+// OpenSim's CoordinateLimitForce: smooth springs beyond two limits plus
+// damping near them. Values as in the file: for a rotational coordinate the
+// limits and transition are in degrees and the stiffnesses per degree.
+struct CoordinateLimitForceDescription {
+  std::string name;
+  int coordinate = -1;
+  double upperStiffness = 1;
+  double upperLimit = 0;
+  double lowerStiffness = 1;
+  double lowerLimit = 0;
+  double damping = 0.001;
+  double transition = 0.1;
+  bool computeDissipationEnergy = false;
+  bool appliesForce = true;
+  int xmlLine = 0;
+};
+
 // A component present in the file that Kinesim does not model. Reported in
 // a warning; the model is "not fully loaded" if any exist.
 struct UnsupportedComponent {
@@ -255,6 +295,9 @@ struct ModelDescription {
   std::vector<WrapObjectDescription> wrapObjects;
   std::vector<MuscleDescription> muscles;
   std::vector<CoordinateActuatorDescription> coordinateActuators;
+  std::vector<PathActuatorDescription> pathActuators;
+  std::vector<PathSpringDescription> pathSprings;
+  std::vector<CoordinateLimitForceDescription> coordinateLimitForces;
   std::vector<UnsupportedComponent> unsupported;
 
   // -1 if absent.
@@ -275,8 +318,10 @@ struct ModelDescription {
   int getNumFreeCoordinates() const;
   int getNumMeshesFound() const;
   int getNumMeshes() const;
-  // True if every component of the file is modelled.
-  bool isFullyLoaded() const { return unsupported.empty(); }
+  // True if every component that affects the model's kinematics or dynamics
+  // is described (analysis-only components such as probes may be missing;
+  // they are still reported in warnings).
+  bool isFullyLoaded() const;
   // OpenSim's number of state variables: 2 per coordinate, 2 per muscle.
   int getNumOpenSimStateVariables() const;
   // Independent states: 2 per free coordinate, 2 per muscle.

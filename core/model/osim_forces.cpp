@@ -239,6 +239,51 @@ CoordinateActuatorDescription readCoordinateActuator(Context& c, const Element* 
   return a;
 }
 
+PathActuatorDescription readPathActuator(Context& c, const Element* e) {
+  PathActuatorDescription a;
+  a.name = xml::getName(e);
+  a.xmlLine = e->GetLineNum();
+  a.appliesForce = readAppliesForce(c, e);
+  a.path = readGeometryPath(c, e, "/forceset/" + a.name);
+  a.optimalForce = xml::readDouble(c.d, e, "optimal_force", 1.0);
+  readControlBounds(c, e, a.minControl, a.maxControl);
+  return a;
+}
+
+PathSpringDescription readPathSpring(Context& c, const Element* e) {
+  PathSpringDescription p;
+  p.name = xml::getName(e);
+  p.xmlLine = e->GetLineNum();
+  p.appliesForce = readAppliesForce(c, e);
+  p.path = readGeometryPath(c, e, "/forceset/" + p.name);
+  p.restingLength = xml::readDouble(c.d, e, "resting_length", 0.0);
+  p.stiffness = xml::readDouble(c.d, e, "stiffness", 0.0);
+  p.dissipation = xml::readDouble(c.d, e, "dissipation", 0.0);
+  return p;
+}
+
+CoordinateLimitForceDescription readCoordinateLimitForce(Context& c, const Element* e) {
+  CoordinateLimitForceDescription f;
+  f.name = xml::getName(e);
+  f.xmlLine = e->GetLineNum();
+  f.appliesForce = readAppliesForce(c, e);
+  const Element* ce = xml::findChild(e, "coordinate");
+  const std::string coord = xml::getText(ce);
+  if (coord.empty()) xml::fail(c.d, e, "has no <coordinate>; name the coordinate it limits.");
+  f.coordinate = c.findCoordinate(coord, ce);
+  f.upperStiffness = xml::readDouble(c.d, e, "upper_stiffness", f.upperStiffness);
+  f.upperLimit = xml::readDouble(c.d, e, "upper_limit", f.upperLimit);
+  f.lowerStiffness = xml::readDouble(c.d, e, "lower_stiffness", f.lowerStiffness);
+  f.lowerLimit = xml::readDouble(c.d, e, "lower_limit", f.lowerLimit);
+  f.damping = xml::readDouble(c.d, e, "damping", f.damping);
+  f.transition = xml::readDouble(c.d, e, "transition", f.transition);
+  f.computeDissipationEnergy =
+      xml::readBool(c.d, e, "compute_dissipation_energy", f.computeDissipationEnergy);
+  if (!(f.lowerLimit <= f.upperLimit))
+    xml::fail(c.d, e, "lower_limit must not be above upper_limit.");
+  return f;
+}
+
 WrapObjectDescription readWrapObject(Context& c, const Element* e, int body, bool& known) {
   WrapObjectDescription w;
   const std::string type = e->Name();
@@ -307,6 +352,12 @@ void readForces(Context& c, const Element* m) {
       c.model.muscles.push_back(readMuscle(c, e, MuscleModel::Millard2012Equilibrium));
     } else if (type == "CoordinateActuator") {
       c.model.coordinateActuators.push_back(readCoordinateActuator(c, e));
+    } else if (type == "PathActuator") {
+      c.model.pathActuators.push_back(readPathActuator(c, e));
+    } else if (type == "PathSpring") {
+      c.model.pathSprings.push_back(readPathSpring(c, e));
+    } else if (type == "CoordinateLimitForce") {
+      c.model.coordinateLimitForces.push_back(readCoordinateLimitForce(c, e));
     } else {
       c.addUnsupported(e, true);
     }

@@ -38,9 +38,7 @@ TEST(Base64Test, DecodesAllByteValues) {
   EXPECT_EQ(decodeBase64(encoded), all);
 }
 
-TEST(Base64Test, SkipsWhitespace) {
-  EXPECT_EQ(decodeBase64("  TW\nFu\r\n\tTW E=  "), "ManMa");
-}
+TEST(Base64Test, SkipsWhitespace) { EXPECT_EQ(decodeBase64("  TW\nFu\r\n\tTW E=  "), "ManMa"); }
 
 // VTK encodes a compressed array's header and data as two padded runs.
 TEST(Base64Test, ConcatenatesSeparatelyPaddedRuns) {

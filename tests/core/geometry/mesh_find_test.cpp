@@ -11,7 +11,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* const kLeg39Meshes[] = {"sacrum.vtp", "pelvis.vtp",  "l_pelvis.vtp", "femur_r.vtp",
+const char* const kLeg39Meshes[] = {"sacrum.vtp",  "pelvis.vtp",   "l_pelvis.vtp", "femur_r.vtp",
                                     "tibia_r.vtp", "fibula_R.vtp", "pat.vtp",      "talus.vtp",
                                     "foot.vtp",    "bofoot.vtp"};
 

@@ -178,17 +178,15 @@ TEST(MeshTest, TruncatedObjAndStl) {
               ":17: a face lists 2 vertices");
   // Inside the first facet line, a vertex line and an "endloop".
   const std::string ascii = test::readFile(getFixture("tetrahedron_ascii.stl"));
-  for (size_t cut : {size_t(22), ascii.find("vertex 1 0 0", 200) + 9,
-                     ascii.rfind("endloop") + 4}) {
+  for (size_t cut : {size_t(22), ascii.find("vertex 1 0 0", 200) + 9, ascii.rfind("endloop") + 4}) {
     expectError(writeCase(dir, "cut.stl", ascii.substr(0, cut)), "cannot read the mesh");
   }
   // Cut after a whole facet (and a blank): Simbody takes it as complete; we
   // warn. (Without the blank Simbody reports an error.)
   test::LogCapture log;
-  EXPECT_EQ(
-      loadMesh(writeCase(dir, "facets.stl", ascii.substr(0, ascii.rfind("  facet")) + " "))
-          .getNumFaces(),
-      3);
+  EXPECT_EQ(loadMesh(writeCase(dir, "facets.stl", ascii.substr(0, ascii.rfind("  facet")) + " "))
+                .getNumFaces(),
+            3);
   EXPECT_TRUE(log.contains("has no 'endsolid' line; the file may be truncated")) << log.getText();
   const std::string binary = test::readFile(getFixture("tetrahedron_binary.stl"));
   for (size_t cut : {size_t(40), size_t(100), binary.size() - 10}) {
@@ -252,9 +250,8 @@ TEST(MeshTest, DeeplyNestedXmlIsAnErrorNotACrash) {
 TEST(MeshTest, Leg39MeshesLoadQuickly) {
   const std::string model = test::getSharedPath("opensim-models/Models/Leg39/leg39.osim");
   std::vector<std::string> paths;
-  for (const char* name : {"sacrum.vtp", "pelvis.vtp", "l_pelvis.vtp", "femur_r.vtp",
-                           "tibia_r.vtp", "fibula_R.vtp", "pat.vtp", "talus.vtp", "foot.vtp",
-                           "bofoot.vtp"}) {
+  for (const char* name : {"sacrum.vtp", "pelvis.vtp", "l_pelvis.vtp", "femur_r.vtp", "tibia_r.vtp",
+                           "fibula_R.vtp", "pat.vtp", "talus.vtp", "foot.vtp", "bofoot.vtp"}) {
     paths.push_back(findMeshFile(name, model, {getGeometryDir()}));
     ASSERT_FALSE(paths.back().empty()) << name;
   }
@@ -264,8 +261,7 @@ TEST(MeshTest, Leg39MeshesLoadQuickly) {
     int faces = 0;
     for (const std::string& p : paths) faces += loadMesh(p).getNumFaces();
     const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-            .count();
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     std::cout << "[ info     ] leg39's 10 meshes (" << faces << " faces): " << ms << " ms\n";
     best = std::min(best, ms);
   }

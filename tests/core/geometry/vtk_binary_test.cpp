@@ -105,9 +105,8 @@ TEST(VtkBinaryTest, ReportsCorruptZlibData) {
   const std::string n = getError(word32(1) + word32(60) + word32(60) + word32(27) + kBlock, z);
   EXPECT_NE(n.find("cannot be inflated"), std::string::npos) << n;
   // Cut inside the block.
-  const std::string t = getError(word32(1) + word32(64) + word32(64) + word32(20) +
-                                     kBlock.substr(0, 20),
-                                 z);
+  const std::string t =
+      getError(word32(1) + word32(64) + word32(64) + word32(20) + kBlock.substr(0, 20), z);
   EXPECT_NE(t.find("cannot be inflated"), std::string::npos) << t;
 }
 

@@ -61,8 +61,8 @@ void expectSameMesh(const SimTK::PolygonalMesh& expected, const SimTK::Polygonal
   double worst = 0;
   for (int v = 0; v < expected.getNumVertices(); ++v) {
     for (int k = 0; k < 3; ++k) {
-      worst = std::max(worst, std::abs(actual.getVertexPosition(v)[k] -
-                                       expected.getVertexPosition(v)[k]));
+      worst = std::max(worst,
+                       std::abs(actual.getVertexPosition(v)[k] - expected.getVertexPosition(v)[k]));
     }
   }
   EXPECT_LE(worst, tolerance) << name;
@@ -80,9 +80,12 @@ TEST(VtpReaderTest, BinaryZlibAndAppendedFemurMatchTheAsciiOriginal) {
   const double float32 = 3e-8;  // half a Float32 step at 0.5 m, the largest coordinate
   const double float64 = 1e-15;
   const std::pair<const char*, double> cases[] = {
-      {"femur_r_binary.vtp", float32},          {"femur_r_binary_uint64.vtp", float64},
-      {"femur_r_zlib.vtp", float32},            {"femur_r_zlib_uint64.vtp", float64},
-      {"femur_r_zlib_bigendian.vtp", float32},  {"femur_r_appended_base64.vtp", float32},
+      {"femur_r_binary.vtp", float32},
+      {"femur_r_binary_uint64.vtp", float64},
+      {"femur_r_zlib.vtp", float32},
+      {"femur_r_zlib_uint64.vtp", float64},
+      {"femur_r_zlib_bigendian.vtp", float32},
+      {"femur_r_appended_base64.vtp", float32},
       {"femur_r_appended_raw_zlib.vtp", float32},
   };
   for (const auto& [name, tolerance] : cases) {
@@ -121,8 +124,8 @@ TEST(VtpReaderTest, ReadsTheFirstPieceAndWarnsAboutOthers) {
 // compressed.
 TEST(VtpReaderTest, CompressorIsIgnoredForAsciiArrays) {
   const std::string dir = test::makeOutputDir("vtp_reader_compressor");
-  const std::string text = replaceOnce(test::readFile(getFemurPath()), "vtkZLibDataCompressor",
-                                       "vtkLZ4DataCompressor");
+  const std::string text =
+      replaceOnce(test::readFile(getFemurPath()), "vtkZLibDataCompressor", "vtkLZ4DataCompressor");
   EXPECT_EQ(loadMesh(writeCase(dir, "lz4_ascii.vtp", text)).getNumFaces(), 908);
   const std::string binary = replaceOnce(test::readFile(getFixture("femur_r_zlib.vtp")),
                                          "vtkZLibDataCompressor", "vtkLZ4DataCompressor");
@@ -193,12 +196,12 @@ TEST(VtpReaderTest, WrongRootOrType) {
               "the root element must be <VTKFile>");
   expectError(writeCase(dir, "grid.vtp", replaceOnce(tet, "PolyData\"", "UnstructuredGrid\"")),
               "holds VTK data of type 'UnstructuredGrid'; only PolyData");
-  expectError(writeCase(dir, "header.vtp", replaceOnce(tet, "byte_order=\"LittleEndian\"",
-                                                       "header_type=\"UInt16\"")),
+  expectError(writeCase(dir, "header.vtp",
+                        replaceOnce(tet, "byte_order=\"LittleEndian\"", "header_type=\"UInt16\"")),
               "header_type='UInt16'");
-  expectError(writeCase(dir, "nopiece.vtp",
-                        "<VTKFile type=\"PolyData\"><PolyData></PolyData></VTKFile>"),
-              "has no <Piece>");
+  expectError(
+      writeCase(dir, "nopiece.vtp", "<VTKFile type=\"PolyData\"><PolyData></PolyData></VTKFile>"),
+      "has no <Piece>");
 }
 
 TEST(VtpReaderTest, BadBase64) {
@@ -233,8 +236,8 @@ TEST(VtpReaderTest, TruncatedAtSeveralPoints) {
       const std::string path = writeCase(dir, "cut" + std::to_string(n++) + ".vtp", cut);
       const std::string m = getLoadError(path);
       EXPECT_NE(m.find(path), std::string::npos) << m;
-      const bool named = m.find("malformed XML") != std::string::npos ||
-                         m.find("truncated") != std::string::npos;
+      const bool named =
+          m.find("malformed XML") != std::string::npos || m.find("truncated") != std::string::npos;
       EXPECT_TRUE(named) << "cut at " << fraction << ": " << m;
     }
   }
@@ -246,13 +249,13 @@ TEST(VtpReaderTest, AppendedDataErrors) {
   const size_t section = base64.find("  <AppendedData");
   expectError(writeCase(dir, "none.vtp", base64.substr(0, section) + "</VTKFile>\n"),
               "has format=\"appended\" but the file has no <AppendedData>");
-  expectError(writeCase(dir, "offset.vtp", replaceOnce(base64, "offset=\"43672\"",
-                                                       "offset=\"999999\"")),
-              "has offset 999999, past the end of <AppendedData>");
+  expectError(
+      writeCase(dir, "offset.vtp", replaceOnce(base64, "offset=\"43672\"", "offset=\"999999\"")),
+      "has offset 999999, past the end of <AppendedData>");
   expectError(writeCase(dir, "marker.vtp", replaceOnce(base64, "   _", "   ")),
               "must start with VTK's '_' marker");
-  expectError(writeCase(dir, "encoding.vtp", replaceOnce(base64, "encoding=\"base64\"",
-                                                         "encoding=\"ascii85\"")),
+  expectError(writeCase(dir, "encoding.vtp",
+                        replaceOnce(base64, "encoding=\"base64\"", "encoding=\"ascii85\"")),
               "has encoding='ascii85'; expected raw or base64");
   // Raw data with bytes removed from the middle: the block sizes no longer fit.
   std::string raw = test::readFile(getFixture("femur_r_appended_raw_zlib.vtp"));
@@ -279,9 +282,9 @@ TEST(VtpReaderTest, IndexOutOfRange) {
 
 TEST(VtpReaderTest, BadOffsets) {
   const std::string dir = test::makeOutputDir("vtp_reader_offsets");
-  expectError(writeCase(dir, "decreasing.vtp",
-                        makeBinaryVtp(kTetPoints, kTetConn, {3, 9, 6, 12}, 4, 4)),
-              "offset 3 (6) is smaller than the one before (9)");
+  expectError(
+      writeCase(dir, "decreasing.vtp", makeBinaryVtp(kTetPoints, kTetConn, {3, 9, 6, 12}, 4, 4)),
+      "offset 3 (6) is smaller than the one before (9)");
   expectError(writeCase(dir, "small.vtp", makeBinaryVtp(kTetPoints, kTetConn, {3, 6, 8, 12}, 4, 4)),
               "polygon 3 has 2 points; it needs at least 3");
   expectError(writeCase(dir, "long.vtp", makeBinaryVtp(kTetPoints, kTetConn, {3, 6, 9, 15}, 4, 4)),
@@ -329,8 +332,7 @@ TEST(VtpReaderTest, NonFiniteCoordinates) {
   expectError(writeCase(dir, "inf.vtp", makeBinaryVtp(points, kTetConn, kTetOffsets, 4, 4)),
               "vertex 2 has a non-finite coordinate");
   // Ascii "nan" is refused by Simbody's parser; the message is kept short.
-  const std::string ascii =
-      replaceOnce(test::readFile(getFemurPath()), "-0.002485", "nan");
+  const std::string ascii = replaceOnce(test::readFile(getFemurPath()), "-0.002485", "nan");
   const std::string m = getLoadError(writeCase(dir, "ascii_nan.vtp", ascii));
   EXPECT_NE(m.find("Couldn't interpret string 'nan"), std::string::npos) << m;
   EXPECT_LT(m.size(), 400u) << m;

@@ -530,8 +530,8 @@ void expectParsesOrThrowsError(const std::string& text, const std::string& path)
 TEST(StorageRobustnessTest, EveryPrefixOfRealFiles) {
   for (const char* file : {kIkErrors, kIkMotion, kFdDegrees}) {
     const std::string text = test::readFile(test::getSharedPath(file));
-    const size_t limit = std::min<size_t>(text.size(), 400000);
-    for (size_t n = 0; n <= limit; n += (n < 2500 ? 1 : 97)) {
+    const size_t limit = text.size();
+    for (size_t n = 0; n <= limit; n += (n < 2500 ? 1 : std::max<size_t>(97, limit / 400))) {
       try {
         parseStorage(text.substr(0, n), "prefix.sto");
         // Only the whole file, or one cut inside its last number, reads.

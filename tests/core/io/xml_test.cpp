@@ -47,13 +47,13 @@ const char* const kModel = R"(<?xml version="1.0" encoding="UTF-8" ?>
 </OpenSimDocument>
 )";
 
-struct Fixture : ::testing::Test {
+struct XmlDocumentTest : ::testing::Test {
   xml::Document doc = xml::parseDocument(kModel, "leg.osim");
   const tinyxml2::XMLElement* model = xml::findChild(doc.getRoot(), "Model");
   const tinyxml2::XMLElement* body = xml::findChild(model, "Body");
 };
 
-TEST_F(Fixture, NavigatesElements) {
+TEST_F(XmlDocumentTest, NavigatesElements) {
   EXPECT_EQ(doc.path, "leg.osim");
   EXPECT_STREQ(doc.getRoot()->Name(), "OpenSimDocument");
   ASSERT_NE(model, nullptr);
@@ -70,7 +70,7 @@ TEST_F(Fixture, NavigatesElements) {
   EXPECT_EQ(xml::getText(nullptr), "");
 }
 
-TEST_F(Fixture, DescribeAndFailNameFileLineAndElement) {
+TEST_F(XmlDocumentTest, DescribeAndFailNameFileLineAndElement) {
   EXPECT_EQ(xml::describe(doc, body), "leg.osim:5: <Body> 'pelvis'");
   EXPECT_EQ(xml::describe(doc, xml::findChild(body, "mass")), "leg.osim:6: <mass>");
   EXPECT_EQ(xml::describe(doc, nullptr), "leg.osim");
@@ -78,7 +78,7 @@ TEST_F(Fixture, DescribeAndFailNameFileLineAndElement) {
             "leg.osim:5: <Body> 'pelvis': has no mass.");
 }
 
-TEST_F(Fixture, ReadsChildValuesWithDefaults) {
+TEST_F(XmlDocumentTest, ReadsChildValuesWithDefaults) {
   EXPECT_EQ(xml::readDouble(doc, body, "mass", 0), 11.777);
   EXPECT_EQ(xml::readDouble(doc, body, "absent", 4.5), 4.5);
   EXPECT_EQ(xml::readDouble(doc, body, "empty", 4.5), 4.5);
@@ -95,7 +95,7 @@ TEST_F(Fixture, ReadsChildValuesWithDefaults) {
   EXPECT_EQ(xml::readVector(doc, body, "absent", {9}), (std::vector<double>{9}));
 }
 
-TEST_F(Fixture, BadValuesAreErrorsAtTheirElement) {
+TEST_F(XmlDocumentTest, BadValuesAreErrorsAtTheirElement) {
   EXPECT_EQ(getErrorMessage([&] { xml::readDouble(doc, body, "bad", 0); }),
             "leg.osim:13: <bad>: '1.5kg' is not a number.");
   EXPECT_CONTAINS(getErrorMessage([&] { xml::readInt(doc, body, "fraction", 0); }),
@@ -108,7 +108,7 @@ TEST_F(Fixture, BadValuesAreErrorsAtTheirElement) {
                   "leg.osim:12: <short>: expected 3 numbers, found 2.");
 }
 
-TEST_F(Fixture, ParsesNumbersAsOpenSimWritesThem) {
+TEST_F(XmlDocumentTest, ParsesNumbersAsOpenSimWritesThem) {
   const auto* e = body;
   EXPECT_EQ(xml::parseNumber(doc, e, "1.5"), 1.5);
   EXPECT_EQ(xml::parseNumber(doc, e, "  -2e3 \n"), -2000.0);
@@ -129,7 +129,7 @@ TEST_F(Fixture, ParsesNumbersAsOpenSimWritesThem) {
   EXPECT_CONTAINS(getErrorMessage([&] { xml::parseNumbers(doc, e, "1 x 3"); }), "'x'");
 }
 
-TEST_F(Fixture, ParsesBooleans) {
+TEST_F(XmlDocumentTest, ParsesBooleans) {
   for (const char* s : {"true", "TRUE", "True", "1", "yes", " true "})
     EXPECT_TRUE(xml::parseBool(doc, body, s)) << s;
   for (const char* s : {"false", "FALSE", "0", "no"}) EXPECT_FALSE(xml::parseBool(doc, body, s));
