@@ -8,10 +8,14 @@ namespace kinesim {
 
 const char* getLogLevelName(LogLevel level) {
   switch (level) {
-    case LogLevel::Debug: return "debug";
-    case LogLevel::Info: return "info";
-    case LogLevel::Warn: return "warn";
-    case LogLevel::Error: return "error";
+    case LogLevel::Debug:
+      return "debug";
+    case LogLevel::Info:
+      return "info";
+    case LogLevel::Warn:
+      return "warn";
+    case LogLevel::Error:
+      return "error";
   }
   return "info";
 }
@@ -26,7 +30,7 @@ struct Entry {
 };
 
 struct Registry {
-  std::mutex mutex;
+  std::recursive_mutex mutex;
   std::vector<Entry> entries;
   int nextId = 1;
 };
@@ -40,7 +44,7 @@ Registry& getRegistry() {
 
 int addSink(LogSink sink, LogLevel minimum) {
   Registry& r = getRegistry();
-  std::lock_guard<std::mutex> lock(r.mutex);
+  std::lock_guard<std::recursive_mutex> lock(r.mutex);
   const int id = r.nextId++;
   r.entries.push_back({id, minimum, std::move(sink)});
   return id;
@@ -48,7 +52,7 @@ int addSink(LogSink sink, LogLevel minimum) {
 
 void removeSink(int id) {
   Registry& r = getRegistry();
-  std::lock_guard<std::mutex> lock(r.mutex);
+  std::lock_guard<std::recursive_mutex> lock(r.mutex);
   for (auto it = r.entries.begin(); it != r.entries.end(); ++it) {
     if (it->id == id) {
       r.entries.erase(it);
@@ -59,7 +63,7 @@ void removeSink(int id) {
 
 void write(LogLevel level, const std::string& message) {
   Registry& r = getRegistry();
-  std::lock_guard<std::mutex> lock(r.mutex);
+  std::lock_guard<std::recursive_mutex> lock(r.mutex);
   for (const Entry& e : r.entries)
     if (level >= e.minimum) e.sink(level, message);
 }

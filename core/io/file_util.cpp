@@ -32,7 +32,8 @@ void writeFileAtomically(const std::string& path, const std::string& content) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
     fs::create_directories(dir, ec);
-    if (ec) throw Error(path + ": cannot create the folder " + dir.string() + " (" + ec.message() + ").");
+    if (ec)
+      throw Error(path + ": cannot create the folder " + dir.string() + " (" + ec.message() + ").");
   }
   const fs::path tmp = dir / ("." + target.filename().string() + ".tmp" +
                               std::to_string(::getpid()) + "_" + std::to_string(counter++));

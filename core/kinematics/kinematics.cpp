@@ -57,7 +57,8 @@ void enforceCouplers(const Model& model, SimTK::State& s) {
       const int dep = cp.dependentCoordinate;
       setCoordinateValueRaw(model, s, dep, cp.scaleFactor * cp.function->calcValue(x));
       double ud = 0;
-      for (int i = 0; i < ni; ++i) ud += cp.scaleFactor * cp.function->calcDerivative({i}, x) * xd[i];
+      for (int i = 0; i < ni; ++i)
+        ud += cp.scaleFactor * cp.function->calcPartialDerivative(&i, 1, x) * xd[i];
       setCoordinateSpeedRaw(model, s, dep, ud);
       done[k] = true;
       any = true;
@@ -103,7 +104,8 @@ SimTK::Vec3 calcMarkerLocationInGround(const Model& model, const SimTK::State& s
 SimTK::Vec3 calcMarkerVelocityInGround(const Model& model, const SimTK::State& s, int marker) {
   model.getSystem().realize(s, SimTK::Stage::Velocity);
   const MarkerDescription& mk = model.getDescription().markers[marker];
-  return model.getMobilizedBody(mk.frame.body).findStationVelocityInGround(s, mk.getLocationInBody());
+  return model.getMobilizedBody(mk.frame.body)
+      .findStationVelocityInGround(s, mk.getLocationInBody());
 }
 
 }  // namespace kinesim

@@ -1,7 +1,7 @@
 #include "core/model/model.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.h"
 #include "core/io/xml.h"
@@ -40,9 +40,7 @@ SimTK::MassProperties calcMassProperties(const ModelDescription& m, const BodyDe
   // between the two smaller moments (products are clamped likewise), which
   // leaves the moment about the dominant axis, the one that matters for a
   // planar leg, untouched.
-  auto inertiaOf = [&]() {
-    return SimTK::SymMat33(d[0], p[0], d[1], p[1], p[2], d[2]);
-  };
+  auto inertiaOf = [&]() { return SimTK::SymMat33(d[0], p[0], d[1], p[1], p[2], d[2]); };
   if (!SimTK::Inertia::isValidInertiaMatrix(inertiaOf())) {
     const double before[3] = {d[0], d[1], d[2]};
     for (int i = 0; i < 3; ++i) {
@@ -276,8 +274,8 @@ void Model::initializeDefaultState() {
       const int dep = cp.dependentCoordinate;
       s.updQ()[coordinates_[dep].q] = cp.scaleFactor * cp.function->calcValue(x.data());
       double udep = 0;
-      for (size_t i = 0; i < x.size(); ++i)
-        udep += cp.scaleFactor * cp.function->calcDerivative({static_cast<int>(i)}, x.data()) * xd[i];
+      for (int i = 0; i < static_cast<int>(x.size()); ++i)
+        udep += cp.scaleFactor * cp.function->calcPartialDerivative(&i, 1, x.data()) * xd[i];
       s.updU()[coordinates_[dep].u] = udep;
       done[k] = true;
     }

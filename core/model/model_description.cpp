@@ -4,32 +4,46 @@ namespace kinesim {
 
 const char* getMotionTypeName(MotionType type) {
   switch (type) {
-    case MotionType::Rotational: return "rotational";
-    case MotionType::Translational: return "translational";
-    case MotionType::Coupled: return "coupled";
+    case MotionType::Rotational:
+      return "rotational";
+    case MotionType::Translational:
+      return "translational";
+    case MotionType::Coupled:
+      return "coupled";
   }
   return "rotational";
 }
 
 const char* getJointTypeName(JointType type) {
   switch (type) {
-    case JointType::Custom: return "CustomJoint";
-    case JointType::Weld: return "WeldJoint";
-    case JointType::Pin: return "PinJoint";
-    case JointType::Slider: return "SliderJoint";
-    case JointType::Universal: return "UniversalJoint";
-    case JointType::Gimbal: return "GimbalJoint";
-    case JointType::Ball: return "BallJoint";
-    case JointType::Free: return "FreeJoint";
-    case JointType::Planar: return "PlanarJoint";
+    case JointType::Custom:
+      return "CustomJoint";
+    case JointType::Weld:
+      return "WeldJoint";
+    case JointType::Pin:
+      return "PinJoint";
+    case JointType::Slider:
+      return "SliderJoint";
+    case JointType::Universal:
+      return "UniversalJoint";
+    case JointType::Gimbal:
+      return "GimbalJoint";
+    case JointType::Ball:
+      return "BallJoint";
+    case JointType::Free:
+      return "FreeJoint";
+    case JointType::Planar:
+      return "PlanarJoint";
   }
   return "CustomJoint";
 }
 
 const char* getMuscleModelName(MuscleModel model) {
   switch (model) {
-    case MuscleModel::Thelen2003: return "Thelen2003Muscle";
-    case MuscleModel::Millard2012Equilibrium: return "Millard2012EquilibriumMuscle";
+    case MuscleModel::Thelen2003:
+      return "Thelen2003Muscle";
+    case MuscleModel::Millard2012Equilibrium:
+      return "Millard2012EquilibriumMuscle";
   }
   return "Thelen2003Muscle";
 }

@@ -72,10 +72,11 @@ GeometryPathDescription readGeometryPath(Context& c, const Element* owner,
   GeometryPathDescription gp;
   const Element* path = xml::findChild(owner, "GeometryPath");
   if (!path) xml::fail(c.d, owner, "has no <GeometryPath>; a muscle needs a path.");
-  const std::string pathPath = ownerPath + "/" + (xml::getName(path).empty() ? "geometrypath"
-                                                                                : xml::getName(path));
+  const std::string pathPath =
+      ownerPath + "/" + (xml::getName(path).empty() ? "geometrypath" : xml::getName(path));
   const Element* points = findSetObjects(path, "PathPointSet");
-  for (const Element* e : xml::getChildren(points)) gp.points.push_back(readPathPoint(c, e, pathPath));
+  for (const Element* e : xml::getChildren(points))
+    gp.points.push_back(readPathPoint(c, e, pathPath));
   if (gp.points.size() < 2)
     xml::fail(c.d, path,
               "has " + std::to_string(gp.points.size()) +
@@ -89,8 +90,9 @@ GeometryPathDescription readGeometryPath(Context& c, const Element* owner,
     w.wrapObjectName = xml::readString(e, "wrap_object");
     w.wrapObject = c.model.findWrapObject(w.wrapObjectName);
     if (w.wrapObject < 0)
-      xml::fail(c.d, e, "names the wrap object '" + w.wrapObjectName +
-                            "', which no body of the model carries.");
+      xml::fail(
+          c.d, e,
+          "names the wrap object '" + w.wrapObjectName + "', which no body of the model carries.");
     w.method = xml::readString(e, "method", "hybrid");
     if (w.method.empty()) w.method = "hybrid";
     const std::vector<double> r = xml::readVector(c.d, e, "range", {-1, -1});
@@ -148,10 +150,11 @@ MuscleDescription readMuscle(Context& c, const Element* e, MuscleModel model) {
   m.maxIsometricForce = xml::readDouble(c.d, e, "max_isometric_force", 1000.0);
   m.optimalFiberLength = xml::readDouble(c.d, e, "optimal_fiber_length", 0.1);
   m.tendonSlackLength = xml::readDouble(c.d, e, "tendon_slack_length", 0.2);
-  m.pennationAngleAtOptimal = xml::readDouble(
-      c.d, e, xml::findChild(e, "pennation_angle_at_optimal") ? "pennation_angle_at_optimal"
-                                                               : "pennation_angle",
-      0.0);
+  m.pennationAngleAtOptimal =
+      xml::readDouble(c.d, e,
+                      xml::findChild(e, "pennation_angle_at_optimal") ? "pennation_angle_at_optimal"
+                                                                      : "pennation_angle",
+                      0.0);
   m.maxContractionVelocity = xml::readDouble(c.d, e, "max_contraction_velocity", 10.0);
   m.ignoreTendonCompliance = xml::readBool(c.d, e, "ignore_tendon_compliance", false);
   m.ignoreActivationDynamics = xml::readBool(c.d, e, "ignore_activation_dynamics", false);

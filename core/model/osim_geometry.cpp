@@ -73,8 +73,8 @@ void readVisibleObject(Context& c, const Element* body, int bodyIndex,
     g.meshFile = file;
     g.frame.body = bodyIndex;
     g.frame.path = c.model.bodies[bodyIndex].getPath();
-    g.scaleFactors = SimTK::Vec3(scale[0] * extraScale[0], scale[1] * extraScale[1],
-                                 scale[2] * extraScale[2]);
+    g.scaleFactors =
+        SimTK::Vec3(scale[0] * extraScale[0], scale[1] * extraScale[1], scale[2] * extraScale[2]);
     locateMesh(c, e, g);
     out.push_back(g);
   };

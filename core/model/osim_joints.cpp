@@ -18,10 +18,14 @@ struct JointKind {
 };
 
 const JointKind kJointKinds[] = {
-    {"CustomJoint", JointType::Custom, -1},   {"WeldJoint", JointType::Weld, 0},
-    {"PinJoint", JointType::Pin, 1},          {"SliderJoint", JointType::Slider, 1},
-    {"UniversalJoint", JointType::Universal, 2}, {"GimbalJoint", JointType::Gimbal, 3},
-    {"BallJoint", JointType::Ball, 3},        {"FreeJoint", JointType::Free, 6},
+    {"CustomJoint", JointType::Custom, -1},
+    {"WeldJoint", JointType::Weld, 0},
+    {"PinJoint", JointType::Pin, 1},
+    {"SliderJoint", JointType::Slider, 1},
+    {"UniversalJoint", JointType::Universal, 2},
+    {"GimbalJoint", JointType::Gimbal, 3},
+    {"BallJoint", JointType::Ball, 3},
+    {"FreeJoint", JointType::Free, 6},
     {"PlanarJoint", JointType::Planar, 3},
 };
 
@@ -34,10 +38,14 @@ const JointKind* findJointKind(const std::string& element) {
 // Motion types of the fixed-layout joints, coordinate by coordinate.
 MotionType getFixedMotionType(JointType type, int i) {
   switch (type) {
-    case JointType::Slider: return MotionType::Translational;
-    case JointType::Free: return i < 3 ? MotionType::Rotational : MotionType::Translational;
-    case JointType::Planar: return i == 0 ? MotionType::Rotational : MotionType::Translational;
-    default: return MotionType::Rotational;
+    case JointType::Slider:
+      return MotionType::Translational;
+    case JointType::Free:
+      return i < 3 ? MotionType::Rotational : MotionType::Translational;
+    case JointType::Planar:
+      return i == 0 ? MotionType::Rotational : MotionType::Translational;
+    default:
+      return MotionType::Rotational;
   }
 }
 
@@ -48,8 +56,9 @@ CoordinateDescription readCoordinate(Context& c, const Element* e, int joint) {
   cd.xmlLine = e->GetLineNum();
   if (cd.name.empty()) xml::fail(c.d, e, "has no name attribute.");
   if (c.model.findCoordinate(cd.name) >= 0)
-    xml::fail(c.d, e, "duplicates the coordinate name '" + cd.name +
-                          "'; coordinate names must be unique in a model.");
+    xml::fail(c.d, e,
+              "duplicates the coordinate name '" + cd.name +
+                  "'; coordinate names must be unique in a model.");
   cd.defaultValue = xml::readDouble(c.d, e, "default_value", 0.0);
   cd.defaultSpeed = xml::readDouble(c.d, e, "default_speed_value", 0.0);
   const std::vector<double> range = xml::readVector(c.d, e, "range", {-10, 10});
@@ -62,8 +71,8 @@ CoordinateDescription readCoordinate(Context& c, const Element* e, int joint) {
   cd.locked = xml::readBool(c.d, e, "locked", false);
   cd.prescribed = xml::readBool(c.d, e, "prescribed", false);
   cd.freeToSatisfyConstraints = xml::readBool(c.d, e, "is_free_to_satisfy_constraints", false);
-  if (const Element* pf = findFunctionElement(e, "prescribed_function")) cd.prescribedFunction =
-      readFunction(c.d, pf);
+  if (const Element* pf = findFunctionElement(e, "prescribed_function"))
+    cd.prescribedFunction = readFunction(c.d, pf);
   if (cd.prescribed && !cd.prescribedFunction) cd.prescribed = false;
   if (!std::isfinite(cd.defaultValue) || !std::isfinite(cd.defaultSpeed))
     xml::fail(c.d, e, "has a default value or speed that is not a finite number.");
@@ -120,8 +129,8 @@ void readSpatialTransform(Context& c, const Element* jointElement, JointDescript
       for (int o : order) seen = seen || o == idx;
       if (!seen) order.push_back(idx);
     }
-    const auto axis = xml::readVec3(c.d, a, "axis", {defaultAxes[k][0], defaultAxes[k][1],
-                                                     defaultAxes[k][2]});
+    const auto axis =
+        xml::readVec3(c.d, a, "axis", {defaultAxes[k][0], defaultAxes[k][1], defaultAxes[k][2]});
     ax.axis = SimTK::Vec3(axis[0], axis[1], axis[2]);
     if (!(ax.axis.norm() > 0) || !std::isfinite(ax.axis.norm()))
       xml::fail(c.d, a, "has a zero or non-finite axis.");
@@ -150,8 +159,7 @@ void readSpatialTransform(Context& c, const Element* jointElement, JointDescript
           xml::fail(c.d, st ? st : jointElement,
                     std::string("has collinear axes ") + kAxisNames[base + p] + " and " +
                         kAxisNames[base + q] + "; the three " +
-                        (base == 0 ? "rotation" : "translation") +
-                        " axes must be independent.");
+                        (base == 0 ? "rotation" : "translation") + " axes must be independent.");
       }
     }
   }
@@ -202,8 +210,9 @@ void readJointBody(Context& c, const Element* e, JointDescription& j, const Elem
   std::vector<int> coords = addCoordinates(c, coordList, jointIndex);
   if (kind->numCoordinates >= 0) {
     if (static_cast<int>(coords.size()) > kind->numCoordinates)
-      xml::fail(c.d, e, "lists " + std::to_string(coords.size()) + " coordinates; a " +
-                            kind->element + " has " + std::to_string(kind->numCoordinates) + ".");
+      xml::fail(c.d, e,
+                "lists " + std::to_string(coords.size()) + " coordinates; a " + kind->element +
+                    " has " + std::to_string(kind->numCoordinates) + ".");
     // OpenSim creates the coordinates a file leaves out, with default names.
     while (static_cast<int>(coords.size()) < kind->numCoordinates) {
       CoordinateDescription cd;
@@ -253,22 +262,19 @@ void readOldJoints(Context& c, const Element* m) {
     const std::string parentName = xml::readString(e, "parent_body");
     const int parent = c.model.findBody(parentName);
     if (parent < 0)
-      xml::fail(c.d, e, "names the parent body '" + parentName +
-                            "', which is not in the model's BodySet.");
+      xml::fail(c.d, e,
+                "names the parent body '" + parentName + "', which is not in the model's BodySet.");
     const int child = c.model.findBody(bodyName);
     const bool old = c.version < 30500;
     j.parentFrame.body = parent;
-    j.parentFrame.X_BF = readOffsetTransform(c, e, "location_in_parent", "orientation_in_parent",
-                                             round);
+    j.parentFrame.X_BF =
+        readOffsetTransform(c, e, "location_in_parent", "orientation_in_parent", round);
     j.parentFrame.path = c.model.bodies[parent].getPath();
     j.childFrame.body = child;
-    j.childFrame.X_BF = readOffsetTransform(c, e, old && xml::findChild(e, "location_in_child")
-                                                      ? "location_in_child"
-                                                      : "location",
-                                            old && xml::findChild(e, "orientation_in_child")
-                                                ? "orientation_in_child"
-                                                : "orientation",
-                                            round);
+    j.childFrame.X_BF = readOffsetTransform(
+        c, e, old && xml::findChild(e, "location_in_child") ? "location_in_child" : "location",
+        old && xml::findChild(e, "orientation_in_child") ? "orientation_in_child" : "orientation",
+        round);
     j.childFrame.path = c.model.bodies[child].getPath();
     if (xml::readBool(c.d, e, "reverse", false)) std::swap(j.parentFrame, j.childFrame);
     readJointBody(c, e, j, findSetObjects(e, "CoordinateSet"));

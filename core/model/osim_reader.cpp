@@ -73,8 +73,8 @@ FrameRef Context::resolveFrame(const std::string& absolutePath, const Element* w
   FrameDefinition& def = it->second;
   if (def.resolved) return def.ref;
   if (def.resolving)
-    xml::fail(d, def.element, "offset frames refer to each other in a cycle through '" +
-                                  absolutePath + "'.");
+    xml::fail(d, def.element,
+              "offset frames refer to each other in a cycle through '" + absolutePath + "'.");
   def.resolving = true;
   const FrameRef parent = resolveFrame(def.parentPath, def.element);
   def.ref.body = parent.body;
@@ -90,7 +90,8 @@ FrameRef Context::resolveSocket(const Element* owner, const std::string& ownerPa
   const Element* s = xml::findChild(owner, socketName);
   const std::string text = xml::getText(s);
   if (text.empty())
-    xml::fail(d, owner, std::string("has no <") + socketName + ">; give the frame it is attached to.");
+    xml::fail(d, owner,
+              std::string("has no <") + socketName + ">; give the frame it is attached to.");
   FrameRef r = resolveFrame(resolvePath(ownerPath, text), s);
   r.path = text;
   return r;
@@ -102,8 +103,9 @@ int Context::findCoordinate(const std::string& nameOrPath, const Element* where)
   if (slash != std::string::npos) name = name.substr(slash + 1);
   const int c = model.findCoordinate(name);
   if (c < 0)
-    xml::fail(d, where, "refers to the coordinate '" + nameOrPath +
-                            "', which is not in the model. Check its name.");
+    xml::fail(d, where,
+              "refers to the coordinate '" + nameOrPath +
+                  "', which is not in the model. Check its name.");
   return c;
 }
 
@@ -168,8 +170,7 @@ void readBodies(Context& c, const Element* m) {
     b.name = name;
     b.xmlLine = e->GetLineNum();
     b.mass = xml::readDouble(c.d, e, "mass", SimTK::NaN);
-    if (std::isnan(b.mass))
-      xml::fail(c.d, e, "has no <mass>; give the body's mass in kg.");
+    if (std::isnan(b.mass)) xml::fail(c.d, e, "has no <mass>; give the body's mass in kg.");
     if (b.mass < 0 || !std::isfinite(b.mass))
       xml::fail(c.d, xml::findChild(e, "mass"), "must be a finite number >= 0 (kg).");
     const auto com = xml::readVec3(c.d, e, "mass_center", {0, 0, 0});
@@ -184,8 +185,8 @@ void readBodies(Context& c, const Element* m) {
       const char* names[6] = {"inertia_xx", "inertia_yy", "inertia_zz",
                               "inertia_xy", "inertia_xz", "inertia_yz"};
       for (int i = 0; i < 6; ++i)
-        b.inertia[i] = Context::roundLikeConversion(
-            xml::readDouble(c.d, e, names[i], i < 3 ? 1.0 : 0.0));
+        b.inertia[i] =
+            Context::roundLikeConversion(xml::readDouble(c.d, e, names[i], i < 3 ? 1.0 : 0.0));
     }
     for (double v : b.inertia)
       if (!std::isfinite(v)) xml::fail(c.d, e, "has an inertia that is not a finite number.");
@@ -296,7 +297,8 @@ void readConstraints(Context& c, const Element* m) {
     else
       k.enforced = !xml::readBool(c.d, e, "isDisabled", false);
     const Element* fe = findFunctionElement(e, "coupled_coordinates_function");
-    if (!fe) xml::fail(c.d, e, "has no <coupled_coordinates_function>; give the coupling function.");
+    if (!fe)
+      xml::fail(c.d, e, "has no <coupled_coordinates_function>; give the coupling function.");
     k.function = readFunction(c.d, fe);
     const Element* ind = xml::findChild(e, "independent_coordinate_names");
     for (const std::string& n : xml::splitWords(xml::getText(ind)))
@@ -307,7 +309,8 @@ void readConstraints(Context& c, const Element* m) {
       xml::fail(c.d, fe,
                 "takes " + std::to_string(k.function->getArgumentSize()) +
                     " argument(s) but the coupler lists " +
-                    std::to_string(k.independentCoordinates.size()) + " independent coordinate(s).");
+                    std::to_string(k.independentCoordinates.size()) +
+                    " independent coordinate(s).");
     const Element* dep = xml::findChild(e, "dependent_coordinate_name");
     const std::string depName = xml::getText(dep);
     if (depName.empty()) xml::fail(c.d, e, "has no <dependent_coordinate_name>.");

@@ -1,6 +1,10 @@
 #include "core/model/simbody_functions.h"
 
 #include <array>
+#include <string>
+
+#include "core/error.h"
+#include "core/functions/function_types.h"
 
 namespace kinesim {
 
@@ -10,32 +14,13 @@ namespace {
 // realizations, so no heap allocation per call.
 constexpr int kMaxArgs = 8;
 
-class AxisFunction : public SimTK::Function {
- public:
-  AxisFunction(FunctionPtr f, int n) : f_(std::move(f)), n_(n) {}
-  double calcValue(const SimTK::Vector& x) const override {
-    if (!f_) return 0;
-    std::array<double, kMaxArgs> a{};
-    for (int i = 0; i < n_; ++i) a[i] = x[i];
-    return f_->calcValue(a.data());
-  }
-  double calcDerivative(const SimTK::Array_<int>& d, const SimTK::Vector& x) const override {
-    if (!f_) return 0;
-    std::array<double, kMaxArgs> a{};
-    for (int i = 0; i < n_; ++i) a[i] = x[i];
-    return f_->calcDerivative(std::vector<int>(d.begin(), d.end()), a.data());
-  }
-  int getArgumentSize() const override { return n_; }
-  int getMaxDerivativeOrder() const override { return 2; }
-
- private:
-  FunctionPtr f_;
-  int n_;
-};
-
 class CouplerFunction : public SimTK::Function {
  public:
-  CouplerFunction(FunctionPtr f, int n, double scale) : f_(std::move(f)), n_(n), scale_(scale) {}
+  CouplerFunction(FunctionPtr f, int n, double scale) : f_(std::move(f)), n_(n), scale_(scale) {
+    if (n_ > kMaxArgs)
+      throw Error("a coupler function takes " + std::to_string(n_) +
+                  " arguments; Kinesim supports up to " + std::to_string(kMaxArgs) + ".");
+  }
   double calcValue(const SimTK::Vector& x) const override {
     std::array<double, kMaxArgs> a{};
     for (int i = 0; i < n_; ++i) a[i] = x[i];
@@ -48,7 +33,7 @@ class CouplerFunction : public SimTK::Function {
       if (i == n_) return d.size() == 1 ? -1.0 : 0.0;
     std::array<double, kMaxArgs> a{};
     for (int i = 0; i < n_; ++i) a[i] = x[i];
-    return scale_ * f_->calcDerivative(std::vector<int>(d.begin(), d.end()), a.data());
+    return scale_ * f_->calcPartialDerivative(d.cdata(), static_cast<int>(d.size()), a.data());
   }
   int getArgumentSize() const override { return n_ + 1; }
   int getMaxDerivativeOrder() const override { return 2; }
@@ -62,13 +47,16 @@ class CouplerFunction : public SimTK::Function {
 }  // namespace
 
 SimTK::Function* makeAxisFunction(FunctionPtr f, int numArguments) {
-  return new AxisFunction(std::move(f), numArguments);
+  if (numArguments > kMaxArgs)
+    throw Error("a joint axis or coupler function takes " + std::to_string(numArguments) +
+                " arguments; Kinesim supports up to " + std::to_string(kMaxArgs) + ".");
+  return makeSimbodyFunction(f ? std::move(f) : makeConstant(0.0), numArguments);
 }
 
 SimTK::Function* makeCouplerFunction(FunctionPtr f, int numIndependent, double scale) {
   return new CouplerFunction(std::move(f), numIndependent, scale);
 }
 
-SimTK::Function* makeTimeFunction(FunctionPtr f) { return new AxisFunction(std::move(f), 1); }
+SimTK::Function* makeTimeFunction(FunctionPtr f) { return makeSimbodyFunction(std::move(f), 1); }
 
 }  // namespace kinesim

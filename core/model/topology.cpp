@@ -32,8 +32,8 @@ std::vector<JointTreeEntry> calcJointTree(const ModelDescription& model) {
       const int p = jd.getParentBody(), c = jd.getChildBody();
       if (!inTree[p] && !inTree[c]) continue;
       if (inTree[p] && inTree[c])
-        throw Error(where(model, jd.xmlLine) + ": <" + getJointTypeName(jd.type) + "> '" +
-                    jd.name + "' closes a loop: both '" + model.bodies[p].name + "' and '" +
+        throw Error(where(model, jd.xmlLine) + ": <" + getJointTypeName(jd.type) + "> '" + jd.name +
+                    "' closes a loop: both '" + model.bodies[p].name + "' and '" +
                     model.bodies[c].name +
                     "' are already connected to ground through other joints. Kinesim needs the "
                     "joints to form a tree; replace one joint of the loop with a constraint.");

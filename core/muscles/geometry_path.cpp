@@ -87,7 +87,8 @@ double calcPathLengtheningSpeed(const Model& model, const SimTK::State& s,
       SimTK::Vec3 rdotF;
       for (int k = 0; k < 3; ++k) {
         const int c = p.locationCoordinates[k];
-        rdotF[k] = c < 0 ? 0 : calcMovingDerivative(model, s, p, k) * getCoordinateSpeed(model, s, c);
+        rdotF[k] =
+            c < 0 ? 0 : calcMovingDerivative(model, s, p, k) * getCoordinateSpeed(model, s, c);
       }
       const SimTK::Rotation R_GF = mb.getBodyRotation(s) * p.frame.X_BF.R();
       vel[i] += R_GF * rdotF;
@@ -103,9 +104,8 @@ double calcPathLengtheningSpeed(const Model& model, const SimTK::State& s,
   return speed;
 }
 
-void addInPathForces(const Model& model, const SimTK::State& s,
-                     const GeometryPathDescription& path, double tension,
-                     SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+void addInPathForces(const Model& model, const SimTK::State& s, const GeometryPathDescription& path,
+                     double tension, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                      SimTK::Vector& mobilityForces) {
   std::vector<ActivePathPoint> pts;
   calcActivePathPoints(model, s, path, pts);
@@ -168,7 +168,7 @@ SimTK::Vector calcCouplingVector(const Model& model, const SimTK::State& s, int 
     r[model.getCoordinateUIndex(cp.dependentCoordinate)] = 1;
     for (int i = 0; i < ni; ++i)
       r[model.getCoordinateUIndex(cp.independentCoordinates[i])] -=
-          cp.scaleFactor * cp.function->calcDerivative({i}, x);
+          cp.scaleFactor * cp.function->calcPartialDerivative(&i, 1, x);
     rows.push_back(r);
   }
   // Project the unit speed of the coordinate onto G's null space (what
@@ -179,7 +179,8 @@ SimTK::Vector calcCouplingVector(const Model& model, const SimTK::State& s, int 
   if (!rows.empty()) {
     Eigen::MatrixXd G(rows.size(), nu);
     for (size_t i = 0; i < rows.size(); ++i) G.row(i) = rows[i].transpose();
-    const Eigen::VectorXd lambda = (G * G.transpose()).completeOrthogonalDecomposition().solve(G * u);
+    const Eigen::VectorXd lambda =
+        (G * G.transpose()).completeOrthogonalDecomposition().solve(G * u);
     u -= G.transpose() * lambda;
   }
   const double own = u[model.getCoordinateUIndex(coordinate)];
@@ -189,8 +190,8 @@ SimTK::Vector calcCouplingVector(const Model& model, const SimTK::State& s, int 
   return out;
 }
 
-double calcMomentArm(const Model& model, const SimTK::State& s,
-                     const GeometryPathDescription& path, int coordinate) {
+double calcMomentArm(const Model& model, const SimTK::State& s, const GeometryPathDescription& path,
+                     int coordinate) {
   const SimTK::SimbodyMatterSubsystem& matter = model.getMatter();
   SimTK::Vector_<SimTK::SpatialVec> bodyForces(matter.getNumBodies(), SimTK::SpatialVec(0));
   SimTK::Vector mobilityForces(s.getNU(), 0.0);

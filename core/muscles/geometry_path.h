@@ -34,9 +34,9 @@ double calcPathLengtheningSpeed(const Model& model, const SimTK::State& s,
 // Adds the forces of a tension along the path: point forces at each change
 // of body (into bodyForces, one entry per mobilized body) and, for moving
 // points, generalized forces on their coordinates (into mobilityForces).
-void addInPathForces(const Model& model, const SimTK::State& s,
-                     const GeometryPathDescription& path, double tension,
-                     SimTK::Vector_<SimTK::SpatialVec>& bodyForces, SimTK::Vector& mobilityForces);
+void addInPathForces(const Model& model, const SimTK::State& s, const GeometryPathDescription& path,
+                     double tension, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                     SimTK::Vector& mobilityForces);
 
 // How the coordinates move when `coordinate` moves at unit speed while every
 // enforced constraint holds (couplers followed, locked and prescribed
@@ -46,7 +46,7 @@ SimTK::Vector calcCouplingVector(const Model& model, const SimTK::State& s, int 
 // OpenSim's moment arm (its MomentArmSolver): the generalized force a unit
 // tension produces, projected on the coupling vector. Equals -dL/dq along
 // the constraints. Position stage; m for rotational coordinates.
-double calcMomentArm(const Model& model, const SimTK::State& s,
-                     const GeometryPathDescription& path, int coordinate);
+double calcMomentArm(const Model& model, const SimTK::State& s, const GeometryPathDescription& path,
+                     int coordinate);
 
 }  // namespace kinesim

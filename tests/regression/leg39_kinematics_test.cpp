@@ -98,7 +98,8 @@ TEST(Leg39Kinematics, MuscleLengthsAndMomentArmsMatchOpenSim) {
         const double r = calcMomentArm(*model, s, md.path, m.findCoordinate(coords[k]));
         const double ref = arms[k].getValue(row, arms[k].findColumnIndex(md.name));
         worstArm = std::max(worstArm, std::fabs(r - ref));
-        EXPECT_LT(std::fabs(r - ref), 1e-5) << md.name << " about " << coords[k] << " frame " << row;
+        EXPECT_LT(std::fabs(r - ref), 1e-5)
+            << md.name << " about " << coords[k] << " frame " << row;
       }
     }
   }

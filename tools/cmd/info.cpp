@@ -82,8 +82,9 @@ int runInfo(const std::string& modelPath) {
   }
   std::printf("\nState variables (OpenSim's count: 2 per coordinate + 2 per muscle): %d\n",
               m.getNumOpenSimStateVariables());
-  std::printf("Independent states (2 per free coordinate + 2 per muscle): %d (%d free x 2 + %zu x 2)\n",
-              m.getNumIndependentStates(), m.getNumFreeCoordinates(), m.muscles.size());
+  std::printf(
+      "Independent states (2 per free coordinate + 2 per muscle): %d (%d free x 2 + %zu x 2)\n",
+      m.getNumIndependentStates(), m.getNumFreeCoordinates(), m.muscles.size());
   return 0;
 }
 

@@ -21,8 +21,8 @@ constexpr int kFullyLoadingFloor = 24;
 
 TEST(ModelCollection, EveryModelLoadsOrFailsClearly) {
   std::vector<std::string> paths;
-  for (const auto& e : std::filesystem::recursive_directory_iterator(
-           test::getSharedPath("opensim-models/Models")))
+  for (const auto& e :
+       std::filesystem::recursive_directory_iterator(test::getSharedPath("opensim-models/Models")))
     if (e.path().extension() == ".osim") paths.push_back(e.path().string());
   std::sort(paths.begin(), paths.end());
   ASSERT_GE(paths.size(), 30u);

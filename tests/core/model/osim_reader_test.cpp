@@ -44,9 +44,12 @@ TEST(OsimReader, Leg39Structure) {
 
   std::vector<std::string> freeCoords, locked, coupled;
   for (int c = 0; c < static_cast<int>(m.coordinates.size()); ++c) {
-    if (m.coordinates[c].locked) locked.push_back(m.coordinates[c].name);
-    else if (m.isDependent(c)) coupled.push_back(m.coordinates[c].name);
-    else if (m.isFree(c)) freeCoords.push_back(m.coordinates[c].name);
+    if (m.coordinates[c].locked)
+      locked.push_back(m.coordinates[c].name);
+    else if (m.isDependent(c))
+      coupled.push_back(m.coordinates[c].name);
+    else if (m.isFree(c))
+      freeCoords.push_back(m.coordinates[c].name);
   }
   EXPECT_EQ(freeCoords, (std::vector<std::string>{"pelvis_tx", "pelvis_ty", "pelvis_tz",
                                                   "hip_angle_r", "knee_angle_r", "ankle_angle_r"}));
@@ -96,7 +99,8 @@ TEST(OsimReader, Leg39Structure) {
 }
 
 TEST(OsimReader, ResolvesRelativePaths) {
-  EXPECT_EQ(resolveComponentPath("/jointset/hip_r", "pelvis_offset"), "/jointset/hip_r/pelvis_offset");
+  EXPECT_EQ(resolveComponentPath("/jointset/hip_r", "pelvis_offset"),
+            "/jointset/hip_r/pelvis_offset");
   EXPECT_EQ(resolveComponentPath("/bodyset/b/geom", ".."), "/bodyset/b");
   EXPECT_EQ(resolveComponentPath("/x/y", "/bodyset/pelvis"), "/bodyset/pelvis");
   EXPECT_EQ(resolveComponentPath("/a/b/c", "../../d"), "/a/d");
@@ -109,7 +113,9 @@ const char* kTwoBodyHeader = R"(<?xml version="1.0"?>
 </objects></BodySet>
 )";
 
-std::string twoBody(const std::string& rest) { return std::string(kTwoBodyHeader) + rest + "</Model></OpenSimDocument>"; }
+std::string twoBody(const std::string& rest) {
+  return std::string(kTwoBodyHeader) + rest + "</Model></OpenSimDocument>";
+}
 
 const char* kPin = R"(<JointSet><objects><PinJoint name="j">
 <socket_parent_frame>/ground</socket_parent_frame><socket_child_frame>/bodyset/a</socket_child_frame>
@@ -129,7 +135,8 @@ TEST(OsimReader, SmallModelLoads) {
 TEST(OsimReader, ErrorsNameFileElementAndLine) {
   EXPECT_NE(errorOf("").find("bad.osim"), std::string::npos);
   EXPECT_NE(errorOf("").find("empty"), std::string::npos);
-  EXPECT_NE(errorOf("<OpenSimDocument><Model name=\"m\">").find("malformed XML"), std::string::npos);
+  EXPECT_NE(errorOf("<OpenSimDocument><Model name=\"m\">").find("malformed XML"),
+            std::string::npos);
   EXPECT_NE(errorOf("<Foo/>").find("not an OpenSim model"), std::string::npos);
   EXPECT_NE(errorOf("<OpenSimDocument Version=\"40000\"/>").find("holds no <Model>"),
             std::string::npos);
@@ -152,19 +159,22 @@ TEST(OsimReader, ErrorsNameFileElementAndLine) {
   outside.replace(outside.find("<range>"), 7, "<default_value>3</default_value><range>");
   EXPECT_NE(errorOf(outside).find("outside its range"), std::string::npos);
   // An unknown constraint type changes kinematics: refuse with its name.
-  const std::string weld = errorOf(twoBody(std::string(kPin) +
-      "<ConstraintSet><objects><WeldConstraint name=\"w\"/></objects></ConstraintSet>"));
+  const std::string weld = errorOf(
+      twoBody(std::string(kPin) +
+              "<ConstraintSet><objects><WeldConstraint name=\"w\"/></objects></ConstraintSet>"));
   EXPECT_NE(weld.find("<WeldConstraint> 'w'"), std::string::npos) << weld;
   // A coupler naming a coordinate that does not exist.
-  const std::string coupler = errorOf(twoBody(std::string(kPin) +
-      R"(<ConstraintSet><objects><CoordinateCouplerConstraint name="k">
+  const std::string coupler =
+      errorOf(twoBody(std::string(kPin) +
+                      R"(<ConstraintSet><objects><CoordinateCouplerConstraint name="k">
       <coupled_coordinates_function><LinearFunction><coefficients>1 0</coefficients></LinearFunction></coupled_coordinates_function>
       <independent_coordinate_names>q</independent_coordinate_names>
       <dependent_coordinate_name>zz</dependent_coordinate_name></CoordinateCouplerConstraint></objects></ConstraintSet>)"));
   EXPECT_NE(coupler.find("'zz'"), std::string::npos) << coupler;
   // A coupler without a function.
-  const std::string nofn = errorOf(twoBody(std::string(kPin) +
-      R"(<ConstraintSet><objects><CoordinateCouplerConstraint name="k">
+  const std::string nofn =
+      errorOf(twoBody(std::string(kPin) +
+                      R"(<ConstraintSet><objects><CoordinateCouplerConstraint name="k">
       <independent_coordinate_names>q</independent_coordinate_names>
       <dependent_coordinate_name>q</dependent_coordinate_name></CoordinateCouplerConstraint></objects></ConstraintSet>)"));
   EXPECT_NE(nofn.find("coupled_coordinates_function"), std::string::npos) << nofn;
@@ -176,7 +186,8 @@ TEST(OsimReader, ErrorsNameFileElementAndLine) {
 }
 
 TEST(OsimReader, CyclicJointsAreRefused) {
-  const std::string text = R"(<OpenSimDocument Version="40000"><Model name="m"><Ground name="ground"/>
+  const std::string text =
+      R"(<OpenSimDocument Version="40000"><Model name="m"><Ground name="ground"/>
 <BodySet><objects>
 <Body name="a"><mass>1</mass><inertia>1 1 1 0 0 0</inertia></Body>
 <Body name="b"><mass>1</mass><inertia>1 1 1 0 0 0</inertia></Body>
@@ -192,8 +203,10 @@ TEST(OsimReader, CyclicJointsAreRefused) {
 
 TEST(OsimReader, UnknownForceIsAWarningNotAFailure) {
   test::LogCapture log;
-  const ModelDescription m = parseOsim(twoBody(std::string(kPin) +
-      "<ForceSet><objects><HuntCrossleyForce name=\"contact\"/></objects></ForceSet>"), "w.osim");
+  const ModelDescription m = parseOsim(
+      twoBody(std::string(kPin) +
+              "<ForceSet><objects><HuntCrossleyForce name=\"contact\"/></objects></ForceSet>"),
+      "w.osim");
   ASSERT_EQ(m.unsupported.size(), 1u);
   EXPECT_EQ(m.unsupported[0].typeName, "HuntCrossleyForce");
   EXPECT_FALSE(m.isFullyLoaded());
