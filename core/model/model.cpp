@@ -222,6 +222,22 @@ bool Model::hasConstraints() const {
   return false;
 }
 
+bool Model::isForceSimulated(const std::string& name) const {
+  for (const auto& f : simulatedForces_)
+    if (f.first == name) return true;
+  return false;
+}
+
+void Model::setForceEnabled(SimTK::State& s, const std::string& name, bool enabled) const {
+  for (const auto& f : simulatedForces_) {
+    if (f.first != name) continue;
+    forces_->setForceIsDisabled(s, f.second, !enabled);
+    return;
+  }
+  throw Error(description_.sourcePath + ": the force '" + name +
+              "' is not part of the simulated model.");
+}
+
 int Model::findCoordinateForQIndex(int q) const {
   return q >= 0 && q < static_cast<int>(qToCoordinate_.size()) ? qToCoordinate_[q] : -1;
 }

@@ -80,6 +80,15 @@ class Model {
 
   SimTK::ForceIndex getGravityForceIndex() const { return gravityIndex_; }
 
+  // ForceSet members the Simbody system applies (see ModelDescription::
+  // forceSet). A member that is described but not simulated (for now: all of
+  // them until muscle dynamics arrive) must not be silently dropped by a
+  // tool: check isForceSimulated and report it.
+  bool isForceSimulated(const std::string& name) const;
+  // Disables or enables a simulated ForceSet member in a state (Instance
+  // stage). Throws kinesim::Error for a name that is not simulated.
+  void setForceEnabled(SimTK::State& s, const std::string& name, bool enabled) const;
+
  private:
   struct CoordinateMap {
     SimTK::MobilizedBodyIndex mobod;
@@ -106,6 +115,7 @@ class Model {
   std::vector<SimTK::ConstraintIndex> couplers_;
   std::vector<int> treeOrderCoordinates_;
   std::vector<int> qToCoordinate_;
+  std::vector<std::pair<std::string, SimTK::ForceIndex>> simulatedForces_;
   SimTK::State defaultState_;
 };
 

@@ -267,6 +267,21 @@ struct CoordinateLimitForceDescription {
   int xmlLine = 0;
 };
 
+// A ForceSet member as listed in the file (any type), for exclusion by name,
+// type or group (ID's forces_to_exclude).
+struct ForceEntry {
+  std::string name;
+  std::string typeName;  // element name, e.g. "Thelen2003Muscle"
+  bool isMuscle = false;
+  bool isActuator = false;  // muscles, coordinate and path actuators
+};
+
+// A named group of ForceSet members (<groups><ObjectGroup>).
+struct ForceGroup {
+  std::string name;
+  std::vector<std::string> members;
+};
+
 // A component present in the file that Kinesim does not model. Reported in
 // a warning; the model is "not fully loaded" if any exist.
 struct UnsupportedComponent {
@@ -298,6 +313,8 @@ struct ModelDescription {
   std::vector<PathActuatorDescription> pathActuators;
   std::vector<PathSpringDescription> pathSprings;
   std::vector<CoordinateLimitForceDescription> coordinateLimitForces;
+  std::vector<ForceEntry> forceSet;  // every ForceSet member, in file order
+  std::vector<ForceGroup> forceGroups;
   std::vector<UnsupportedComponent> unsupported;
 
   // -1 if absent.

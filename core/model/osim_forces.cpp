@@ -349,6 +349,14 @@ void readWrapObjects(Context& c, const Element* m) {
 void readForces(Context& c, const Element* m) {
   for (const Element* e : xml::getChildren(findSetObjects(m, "ForceSet"))) {
     const std::string type = e->Name();
+    ForceEntry entry;
+    entry.name = xml::getName(e);
+    entry.typeName = type;
+    entry.isMuscle = type.find("Muscle") != std::string::npos;
+    entry.isActuator = entry.isMuscle || type == "CoordinateActuator" || type == "PathActuator" ||
+                       type == "PointActuator" || type == "TorqueActuator" ||
+                       type == "ActivationCoordinateActuator" || type == "McKibbenActuator";
+    c.model.forceSet.push_back(entry);
     if (type == "Thelen2003Muscle") {
       c.model.muscles.push_back(readMuscle(c, e, MuscleModel::Thelen2003));
     } else if (type == "Millard2012EquilibriumMuscle") {
@@ -364,6 +372,13 @@ void readForces(Context& c, const Element* m) {
     } else {
       c.addUnsupported(e, true);
     }
+  }
+  const Element* groups = xml::findChild(xml::findChild(m, "ForceSet"), "groups");
+  for (const Element* g : xml::getChildren(groups)) {
+    ForceGroup fg;
+    fg.name = xml::getName(g);
+    fg.members = xml::splitWords(xml::readString(g, "members"));
+    c.model.forceGroups.push_back(fg);
   }
 }
 
