@@ -20,6 +20,9 @@ kinesim_core_library(kinesim_base
   DEPS SimTKsimbody SimTKmath SimTKcommon Eigen3::Eigen tinyxml2::tinyxml2 Threads::Threads)
 # Functions of coordinates (splines, linear, ...).
 kinesim_core_library(kinesim_functions DIRS functions DEPS kinesim_base)
+# Signal processing: padding, the Butterworth low-pass, spline resampling
+# (OpenSim's preparation of motion data for inverse dynamics).
+kinesim_core_library(kinesim_signal DIRS signal DEPS kinesim_functions)
 # Meshes: loading .vtp/.obj/.stl and finding them as OpenSim does.
 kinesim_core_library(kinesim_geometry DIRS geometry DEPS kinesim_base PRIVATE_DEPS ZLIB::ZLIB)
 # The model: description read from .osim, the Simbody system, kinematics,
@@ -29,4 +32,6 @@ kinesim_core_library(kinesim_model
   DEPS kinesim_functions kinesim_geometry)
 
 add_library(kinesim_core INTERFACE)
-target_link_libraries(kinesim_core INTERFACE kinesim_model)
+target_link_libraries(kinesim_core INTERFACE kinesim_model kinesim_signal)
+
+add_subdirectory(cvode)

@@ -30,6 +30,9 @@ kinesim_add_test_suite(core_io_tests
 kinesim_add_test_suite(core_functions_tests
   GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/core/functions/*_test.cpp"
   LIBS kinesim_functions)
+kinesim_add_test_suite(core_signal_tests
+  GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/core/signal/*_test.cpp"
+  LIBS kinesim_signal)
 kinesim_add_test_suite(core_geometry_tests
   GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/core/geometry/*_test.cpp"
   LIBS kinesim_geometry)
@@ -38,9 +41,17 @@ kinesim_add_test_suite(core_model_tests
         "${CMAKE_CURRENT_SOURCE_DIR}/core/kinematics/*_test.cpp"
         "${CMAKE_CURRENT_SOURCE_DIR}/core/muscles/*_test.cpp"
   LIBS kinesim_model)
+kinesim_add_test_suite(core_cvode_tests
+  GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/core/cvode/*_test.cpp"
+  LIBS kinesim_cvode SimTKsimbody ${CMAKE_DL_LIBS})
 kinesim_add_test_suite(tools_common_tests
   GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.cpp"
   LIBS kinesim_tool_common)
+if(TARGET tools_common_tests)
+  # The command-line tests run the real kinesim-cmd.
+  add_dependencies(tools_common_tests kinesim-cmd)
+  target_compile_definitions(tools_common_tests PRIVATE KINESIM_CMD_PATH="$<TARGET_FILE:kinesim-cmd>")
+endif()
 if(TARGET kinesim_tool_ik)
   kinesim_add_test_suite(tools_ik_tests
     GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/tools/ik/*_test.cpp"

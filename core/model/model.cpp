@@ -8,6 +8,7 @@
 #include "core/log.h"
 #include "core/model/osim_reader.h"
 #include "core/model/simbody_functions.h"
+#include "core/model/spatial_transform_mobilizer.h"
 
 namespace kinesim {
 
@@ -68,7 +69,8 @@ SimTK::MassProperties calcMassProperties(const ModelDescription& m, const BodyDe
 
 }  // namespace
 
-Model::Model(ModelDescription description) : description_(std::move(description)) {
+Model::Model(ModelDescription description, const ModelBuildOptions& options)
+    : description_(std::move(description)), options_(options) {
   system_ = std::make_unique<SimTK::MultibodySystem>();
   matter_ = std::make_unique<SimTK::SimbodyMatterSubsystem>(*system_);
   forces_ = std::make_unique<SimTK::GeneralForceSubsystem>(*system_);
@@ -141,6 +143,22 @@ void Model::buildMobilizedBodies() {
           const int n = static_cast<int>(j.coordinates.size());
           if (n == 0) {
             index = SimTK::MobilizedBody::Weld(parent, X_PF, body, X_BM).getMobilizedBodyIndex();
+            break;
+          }
+          if (!options_.useSimbodyFunctionBased) {
+            std::array<SpatialTransformAxis, 6> axes;
+            for (int a = 0; a < 6; ++a) {
+              const TransformAxisDescription& ax = j.spatialTransform[a];
+              axes[a].axis = SimTK::UnitVec3(ax.axis);
+              axes[a].function = ax.function;
+              for (int c : ax.coordinates)
+                for (int k = 0; k < n; ++k)
+                  if (j.coordinates[k] == c) axes[a].mobilities.push_back(k);
+            }
+            auto* impl = new SpatialTransformMobilizer(*matter_, n, axes);
+            SimTK::MobilizedBody::Custom mb(parent, impl, X_PF, body, X_BM, dir);
+            index = mb.getMobilizedBodyIndex();
+            impl->setMobilizedBodyIndex(index);
             break;
           }
           std::vector<const SimTK::Function*> functions;

@@ -16,11 +16,18 @@
 
 namespace kinesim {
 
+struct ModelBuildOptions {
+  // Build CustomJoints with Simbody's own FunctionBased mobilizer (what
+  // OpenSim uses) instead of our faster SpatialTransformMobilizer. Both give
+  // the same kinematics; tests use this to prove it.
+  bool useSimbodyFunctionBased = false;
+};
+
 class Model {
  public:
   // Builds and realizes the topology. Throws kinesim::Error with the file and
   // line of the element that cannot be built.
-  explicit Model(ModelDescription description);
+  explicit Model(ModelDescription description, const ModelBuildOptions& options = {});
   ~Model();
   Model(const Model&) = delete;
   Model& operator=(const Model&) = delete;
@@ -104,6 +111,7 @@ class Model {
   void initializeDefaultState();
 
   ModelDescription description_;
+  ModelBuildOptions options_;
   std::unique_ptr<SimTK::MultibodySystem> system_;
   // Handles to subsystems the system owns.
   std::unique_ptr<SimTK::SimbodyMatterSubsystem> matter_;

@@ -2,6 +2,8 @@
 // for coordinates, couplers and muscles, and clear errors on bad input.
 #include "core/model/osim_reader.h"
 
+#include "core/model/model.h"
+
 #include <gtest/gtest.h>
 
 #include "core/error.h"
@@ -221,6 +223,82 @@ TEST(OsimReader, MuscleWithOnePointIsRefused) {
 </objects></PathPointSet></GeometryPath></Thelen2003Muscle></objects></ForceSet>)");
   const std::string e = errorOf(text);
   EXPECT_NE(e.find("1 path point(s)"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace kinesim
+
+namespace kinesim {
+namespace {
+
+// The same model in the pre-4.0 layout (a fixture written by
+// scripts/make_osim30000_fixture.py from the 4.0 file) gives the same
+// description and the same kinematics.
+TEST(OsimReader, Version30000LayoutMatchesVersion40000) {
+  OsimReadOptions o;
+  o.findMeshes = false;
+  o.logWarnings = false;
+  const ModelDescription v4 = readOsim(test::getSourcePath("models/leg39/leg39.osim"), o);
+  const ModelDescription v3 = readOsim(test::getSourcePath("tests/data/model/leg39_30000.osim"), o);
+  EXPECT_EQ(v3.fileVersion, 30000);
+  ASSERT_EQ(v3.bodies.size(), v4.bodies.size());
+  ASSERT_EQ(v3.joints.size(), v4.joints.size());
+  ASSERT_EQ(v3.coordinates.size(), v4.coordinates.size());
+  ASSERT_EQ(v3.couplers.size(), v4.couplers.size());
+  ASSERT_EQ(v3.markers.size(), v4.markers.size());
+  ASSERT_EQ(v3.muscles.size(), v4.muscles.size());
+  EXPECT_TRUE(v3.isFullyLoaded());
+  for (size_t c = 0; c < v4.coordinates.size(); ++c) {
+    EXPECT_EQ(v3.coordinates[c].name, v4.coordinates[c].name);
+    EXPECT_EQ(v3.coordinates[c].locked, v4.coordinates[c].locked);
+    EXPECT_EQ(v3.coordinates[c].motionType, v4.coordinates[c].motionType);
+    EXPECT_EQ(v3.isDependent(static_cast<int>(c)), v4.isDependent(static_cast<int>(c)));
+  }
+  for (size_t b = 0; b < v4.bodies.size(); ++b)
+    for (int i = 0; i < 6; ++i) EXPECT_DOUBLE_EQ(v3.bodies[b].inertia[i], v4.bodies[b].inertia[i]);
+  // Pre-30513 files wrote min_control 0, which means "the default" (0.01).
+  for (const MuscleDescription& m : v3.muscles) {
+    EXPECT_DOUBLE_EQ(m.minControl, 0.01) << m.name;
+    EXPECT_DOUBLE_EQ(m.maxControl, 1.0) << m.name;
+    EXPECT_EQ(m.path.points.size(), v4.muscles[v3.findMuscle(m.name)].path.points.size());
+  }
+  Model a(v3), b(v4);
+  SimTK::State sa = a.getDefaultState(), sb = b.getDefaultState();
+  const double pose[14] = {0, 0.03, -1.13, 0.04, 0.2, -0.9, 0.004, -0.47, 0.3, 0.045, -0.023,
+                           0.1, 0, 0};
+  for (int c = 0; c < 14; ++c) {
+    sa.updQ()[a.getCoordinateQIndex(c)] = pose[c];
+    sb.updQ()[b.getCoordinateQIndex(c)] = pose[c];
+  }
+  a.getSystem().realize(sa, SimTK::Stage::Position);
+  b.getSystem().realize(sb, SimTK::Stage::Position);
+  for (int mk = 0; mk < a.getNumMarkers(); ++mk) {
+    const MarkerDescription& m3 = v3.markers[mk];
+    const SimTK::Vec3 pa = a.getMobilizedBody(m3.frame.body).getBodyTransform(sa) *
+                           m3.getLocationInBody();
+    const MarkerDescription& m4 = v4.markers[mk];
+    const SimTK::Vec3 pb = b.getMobilizedBody(m4.frame.body).getBodyTransform(sb) *
+                           m4.getLocationInBody();
+    EXPECT_LT((pa - pb).norm(), 1e-12) << m3.name;
+  }
+}
+
+// Truncating a real model anywhere gives an error or a model, never a crash.
+TEST(OsimReader, TruncatedFilesFailCleanly) {
+  const std::string text = test::readFile(test::getSourcePath("models/leg39/leg39.osim"));
+  OsimReadOptions o;
+  o.findMeshes = false;
+  o.logWarnings = false;
+  int errors = 0;
+  for (size_t n = 0; n < text.size(); n += 997) {
+    try {
+      parseOsim(text.substr(0, n), "cut.osim", o);
+    } catch (const Error& e) {
+      ++errors;
+      EXPECT_NE(std::string(e.what()).find("cut.osim"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_GT(errors, 100);
 }
 
 }  // namespace

@@ -1,0 +1,78 @@
+// Wrapping one straight path segment over one wrap object, as OpenSim's
+// WrapObject::wrapPathSegment does: the segment's end points are taken into
+// the object's frame, the surface (cylinder, sphere, ellipsoid) finds the
+// two tangent points and the path over the surface between them, and the
+// results come back in the frame of the body that carries the object.
+//
+// The surfaces are ports of OpenSim's algorithms (opensim-core
+// OpenSim/Simulation/Wrap/WrapCylinder.cpp, WrapSphere.cpp,
+// WrapEllipsoid.cpp), including their approximations, so that lengths and
+// moment arms match OpenSim's.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <SimTKcommon.h>
+
+#include "core/model/model_description.h"
+
+namespace kinesim {
+
+// OpenSim's WrapObject::WrapAction, in its order (the values matter: the
+// path keeps the last status of each wrap for its swap rule).
+enum class WrapStatus {
+  NoWrap = 0,        // the segment misses the object (or is not allowed to wrap)
+  InsideRadius = 1,  // an end point is inside the object
+  Wrapped = 2,       // the segment wraps, but another segment may wrap better
+  MandatoryWrap = 3  // the segment passes through the object: it must wrap
+};
+
+// The side of the object on which wrapping is allowed: none (sign 0), or
+// where coordinate `axis` of the object frame has sign `sign`.
+struct WrapQuadrant {
+  int axis = 0;
+  int sign = 0;
+};
+// From the quadrant property: "all" (and "Unassigned", ""), "x"/"+x"/"X"/"+X",
+// "-x"/"-X" and the same for y and z. Throws kinesim::Error otherwise.
+WrapQuadrant parseWrapQuadrant(const std::string& quadrant);
+
+// PathWrap's method, used by the ellipsoid only.
+enum class WrapMethod { Hybrid, Midpoint, Axial };
+// "hybrid", "midpoint", "axial" (also capitalized or upper case); "" and
+// "Unassigned" mean hybrid. Throws kinesim::Error otherwise.
+WrapMethod parseWrapMethod(const std::string& method);
+
+struct WrapSettings {
+  WrapMethod method = WrapMethod::Hybrid;
+  // OpenSim skips the cylinder's tangency iterations (and samples its
+  // surface path with two points) for a path with exactly one PathWrap, but
+  // only when the model's visualization was turned off through the API
+  // (ModelDisplayHints::disableVisualization). OpenSim's tools and GUI keep
+  // visualization on, so this is false unless a caller reproduces such a
+  // script.
+  bool singleWrapShortcut = false;
+};
+
+// One segment over one object. Points are in the object's frame inside the
+// surface functions and in the carrying body's frame after wrapSegment.
+struct WrapLineResult {
+  WrapStatus status = WrapStatus::NoWrap;
+  SimTK::Vec3 r1{SimTK::NaN};  // tangent point nearer the segment's first point
+  SimTK::Vec3 r2{SimTK::NaN};  // tangent point nearer its second point
+  double length = 0;           // along the surface from r1 to r2
+  // OpenSim's surface points (what its GUI draws between the tangent
+  // points). Reused between calls: its capacity is kept.
+  std::vector<SimTK::Vec3> surfacePoints;
+  // OpenSim's aFlag: true when r1, r2 and the surface points were set.
+  bool pointsSet = false;
+};
+
+// Wraps the segment p1-p2 (both in the frame of the body carrying `object`)
+// over it. Fills `out` (r1, r2, surface points in the body frame when the
+// status is Wrapped or MandatoryWrap) and returns the status.
+WrapStatus wrapSegment(const WrapObjectDescription& object, const WrapSettings& settings,
+                       const SimTK::Vec3& p1, const SimTK::Vec3& p2, WrapLineResult& out);
+
+}  // namespace kinesim
