@@ -43,7 +43,7 @@ kinesim_add_test_suite(core_model_tests
   LIBS kinesim_model)
 kinesim_add_test_suite(core_cvode_tests
   GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/core/cvode/*_test.cpp"
-  LIBS kinesim_cvode SimTKsimbody ${CMAKE_DL_LIBS})
+  LIBS kinesim_cvode kinesim_base SimTKsimbody ${CMAKE_DL_LIBS})
 kinesim_add_test_suite(tools_common_tests
   GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/tools/*_test.cpp"
   LIBS kinesim_tool_common)

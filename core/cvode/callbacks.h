@@ -20,7 +20,7 @@ struct CallbackState {
   int size = 0;
   long derivativeEvaluations = 0;
   std::exception_ptr exception;  // thrown by the system, rethrown after CVode()
-  std::string lastFailure;       // the system's last recoverable failure, for messages
+  std::string lastFailure;       // the latest recoverable failure; names its own time
   std::string lastCvodeMessage;  // CVODE's own text for its last error
 };
 

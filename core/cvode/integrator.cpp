@@ -37,6 +37,11 @@ struct Integrator::Impl {
   Matrix jacobian;
   LinearSolver linearSolver;
   CvodeMemory memory;
+  // Consecutive accepted steps that left t unchanged (t + h == t). CVODE
+  // only warns and carries on, but that is how approaching a boundary the
+  // system cannot cross ends (a derivative that is NaN or returns false
+  // beyond some t or y): the steps shrink until they no longer advance t.
+  int stalledSteps = 0;
 
   void* cvode() const { return memory.get(); }
 
@@ -55,13 +60,14 @@ struct Integrator::Impl {
     return text;
   }
 
-  [[noreturn]] void failStep(int flag) const {
+  [[noreturn]] void failStep(const std::string& why) const {
     sunrealtype reached = time, stepSize = 0;
     CVodeGetCurrentTime(cvode(), &reached);
     CVodeGetCurrentStep(cvode(), &stepSize);
-    std::string text = "CVODE failed at t = " + formatNumber(reached) +
-                       " s: " + describeFlag(flag) + " (step size " + formatNumber(stepSize) + ")";
-    if (!callbacks.lastFailure.empty()) text += "; last system failure: " + callbacks.lastFailure;
+    std::string text = "CVODE failed at t = " + formatNumber(reached) + " s: " + why +
+                       " (step size " + formatNumber(stepSize) + ")";
+    if (!callbacks.lastFailure.empty())
+      text += "; last recoverable failure: " + callbacks.lastFailure;
     if (!callbacks.lastCvodeMessage.empty()) text += "; CVODE: " + callbacks.lastCvodeMessage;
     throw CvodeError(text);
   }
@@ -145,14 +151,19 @@ double Integrator::step(double tStop) {
   // Set on every call: the stop time must survive restarts and may change.
   m.require(CVodeSetStopTime(m.cvode(), tStop), "CVodeSetStopTime");
   m.callbacks.exception = nullptr;
-  m.callbacks.lastFailure.clear();
   m.callbacks.lastCvodeMessage.clear();
 
   sunrealtype reached = m.time;
   const int flag = CVode(m.cvode(), tStop, m.y.get(), &reached, CV_ONE_STEP);
   if (m.callbacks.exception) std::rethrow_exception(m.callbacks.exception);
-  if (flag < 0) m.failStep(flag);
+  if (flag < 0) m.failStep(describeFlag(flag));
+  m.stalledSteps = reached == m.time ? m.stalledSteps + 1 : 0;
   m.time = reached;
+  // As many as CVODE's default number of "t + h = t" warnings.
+  constexpr int kMaxStalledSteps = 10;
+  if (m.stalledSteps >= kMaxStalledSteps) {
+    m.failStep("the step size fell below the round-off of t, so t no longer advances");
+  }
   return reached;
 }
 
@@ -165,6 +176,7 @@ void Integrator::reinitialize(double t, const double* y) {
   std::copy(y, y + m.size, N_VGetArrayPointer(m.y.get()));
   m.require(CVodeReInit(m.cvode(), t, m.y.get()), "CVodeReInit");
   m.time = t;
+  m.stalledSteps = 0;
 }
 
 void Integrator::interpolate(double t, double* y) const {

@@ -193,7 +193,9 @@ void FastKinematics::calcPose(const double* q, bool withDerivatives) {
           v[k] = Rt * (SimTK::cross(wk, X_FM.p()) - v[k]);
         }
       }
-      X_FM = ~X_FM;
+      // (A copy first: assigning ~X_FM to X_FM reads what it overwrites.)
+      const SimTK::Transform inverse(~X_FM);
+      X_FM = inverse;
     }
     const SimTK::Transform X_GF = bodyTransforms_[joint.inboardBody] * joint.X_inF;
     const SimTK::Transform X_GM = X_GF * X_FM;

@@ -9,6 +9,7 @@
 #include "core/model/osim_reader.h"
 #include "core/model/simbody_functions.h"
 #include "core/model/spatial_transform_mobilizer.h"
+#include "core/muscles/geometry_path.h"
 
 namespace kinesim {
 
@@ -77,6 +78,7 @@ Model::Model(ModelDescription description, const ModelBuildOptions& options)
   tree_ = calcJointTree(description_);
   buildMobilizedBodies();
   buildConstraints();
+  buildActuators();
   SimTK::Force::UniformGravity gravity(*forces_, *matter_, description_.gravity);
   gravityIndex_ = gravity.getForceIndex();
   try {
@@ -230,6 +232,91 @@ void Model::buildConstraints() {
         bodies, qs);
     couplers_[k] = coupler.getConstraintIndex();
   }
+}
+
+void Model::buildActuators() {
+  const ModelDescription& m = description_;
+  muscleData_ = std::make_unique<MuscleSystemData>();
+  muscleData_->model = this;
+  muscleSlot_.assign(m.muscles.size(), -1);
+  for (const ForceEntry& f : m.forceSet) {
+    ActuatorInfo a;
+    a.name = f.name;
+    if (f.typeName == "Thelen2003Muscle") {
+      a.kind = ActuatorKind::ThelenMuscle;
+      a.descriptionIndex = m.findMuscle(f.name);
+      a.muscleSlot = static_cast<int>(muscleData_->thelen.size());
+      muscleData_->thelen.emplace_back(m.muscles[a.descriptionIndex]);
+      muscleData_->muscleActuator.push_back(static_cast<int>(muscleData_->actuators.size()));
+      muscleSlot_[a.descriptionIndex] = a.muscleSlot;
+    } else if (f.typeName == "CoordinateActuator") {
+      a.kind = ActuatorKind::CoordinateActuator;
+      for (size_t i = 0; i < m.coordinateActuators.size(); ++i)
+        if (m.coordinateActuators[i].name == f.name) a.descriptionIndex = static_cast<int>(i);
+    } else if (f.typeName == "PathActuator") {
+      a.kind = ActuatorKind::PathActuator;
+      for (size_t i = 0; i < m.pathActuators.size(); ++i)
+        if (m.pathActuators[i].name == f.name) a.descriptionIndex = static_cast<int>(i);
+    } else {
+      continue;
+    }
+    if (a.descriptionIndex < 0) continue;
+    muscleData_->actuators.push_back(a);
+  }
+  addMuscleSystem(*system_, *forces_, *muscleData_);
+  for (const ActuatorInfo& a : muscleData_->actuators) simulatedForces_.push_back({a.name, a.force});
+}
+
+int Model::findActuator(const std::string& name) const {
+  for (size_t i = 0; i < muscleData_->actuators.size(); ++i)
+    if (muscleData_->actuators[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+double Model::getActivation(const SimTK::State& s, int muscle) const {
+  return s.getZ(muscleData_->subsystem)[2 * muscleSlot_[muscle]];
+}
+
+void Model::setActivation(SimTK::State& s, int muscle, double activation) const {
+  s.updZ(muscleData_->subsystem)[2 * muscleSlot_[muscle]] = activation;
+}
+
+double Model::getFiberLength(const SimTK::State& s, int muscle) const {
+  return s.getZ(muscleData_->subsystem)[2 * muscleSlot_[muscle] + 1];
+}
+
+void Model::setFiberLength(SimTK::State& s, int muscle, double fiberLength) const {
+  s.updZ(muscleData_->subsystem)[2 * muscleSlot_[muscle] + 1] = fiberLength;
+}
+
+void Model::calcMuscleDynamics(const SimTK::State& s, int muscle,
+                               Thelen2003Muscle::Dynamics& out) const {
+  system_->realize(s, SimTK::Stage::Velocity);
+  const GeometryPathDescription& path = description_.muscles[muscle].path;
+  getThelenMuscle(muscle).calcDynamics(getActivation(s, muscle), getFiberLength(s, muscle),
+                                       calcPathLength(*this, s, path),
+                                       calcPathLengtheningSpeed(*this, s, path), out);
+}
+
+void Model::equilibrateMuscles(SimTK::State& s) const {
+  std::string firstError;
+  for (int mu = 0; mu < getNumMuscles(); ++mu) {
+    if (!isMuscleSimulated(mu) || !description_.muscles[mu].appliesForce) continue;
+    system_->realize(s, SimTK::Stage::Velocity);
+    const GeometryPathDescription& path = description_.muscles[mu].path;
+    const double length = calcPathLength(*this, s, path);
+    const double speed = calcPathLengtheningSpeed(*this, s, path);
+    try {
+      Thelen2003Muscle::Equilibrium info;
+      const double lM =
+          getThelenMuscle(mu).calcEquilibriumFiberLength(getActivation(s, mu), length, speed, &info);
+      if (info.atMinimumFiberLength) log::warn(getThelenMuscle(mu).formatMinimumFiberLengthWarning(lM));
+      setFiberLength(s, mu, lM);
+    } catch (const Error& e) {
+      if (firstError.empty()) firstError = e.what();
+    }
+  }
+  if (!firstError.empty()) throw Error(firstError);
 }
 
 bool Model::hasConstraints() const {

@@ -12,6 +12,7 @@
 #include <Simbody.h>
 
 #include "core/model/model_description.h"
+#include "core/model/muscle_system.h"
 #include "core/model/topology.h"
 
 namespace kinesim {
@@ -88,13 +89,40 @@ class Model {
   SimTK::ForceIndex getGravityForceIndex() const { return gravityIndex_; }
 
   // ForceSet members the Simbody system applies (see ModelDescription::
-  // forceSet). A member that is described but not simulated (for now: all of
-  // them until muscle dynamics arrive) must not be silently dropped by a
-  // tool: check isForceSimulated and report it.
+  // forceSet): Thelen2003 muscles, coordinate and path actuators. A member
+  // that is described but not simulated (e.g. a Millard muscle) must not be
+  // silently dropped by a tool: check isForceSimulated and report it.
   bool isForceSimulated(const std::string& name) const;
   // Disables or enables a simulated ForceSet member in a state (Instance
   // stage). Throws kinesim::Error for a name that is not simulated.
   void setForceEnabled(SimTK::State& s, const std::string& name, bool enabled) const;
+
+  // Actuators (simulated muscles, coordinate and path actuators) in ForceSet
+  // order; their controls come from the control function (0 without one).
+  int getNumActuators() const { return static_cast<int>(muscleData_->actuators.size()); }
+  const ActuatorInfo& getActuator(int a) const { return muscleData_->actuators[a]; }
+  int findActuator(const std::string& name) const;
+  // Not thread-safe with a running simulation of this model: set it first.
+  void setControlFunction(ControlFunction controls) { muscleData_->controls = std::move(controls); }
+  double getControl(int actuator, double t) const { return muscleData_->getControl(actuator, t); }
+
+  // Simulated muscles and their two states (in the state's z).
+  bool isMuscleSimulated(int muscle) const { return muscleSlot_[muscle] >= 0; }
+  double getActivation(const SimTK::State& s, int muscle) const;
+  void setActivation(SimTK::State& s, int muscle, double activation) const;
+  double getFiberLength(const SimTK::State& s, int muscle) const;
+  void setFiberLength(SimTK::State& s, int muscle, double fiberLength) const;
+  const Thelen2003Muscle& getThelenMuscle(int muscle) const {
+    return muscleData_->thelen[muscleSlot_[muscle]];
+  }
+  // The muscle's lengths, velocities and forces at a state (realizes it to
+  // Velocity).
+  void calcMuscleDynamics(const SimTK::State& s, int muscle, Thelen2003Muscle::Dynamics& out) const;
+  // Sets each force-applying muscle's fiber length to its equilibrium with
+  // the tendon at the state's activation, q and u (OpenSim's
+  // equilibrateMuscles). Tries every muscle, then throws the first error.
+  void equilibrateMuscles(SimTK::State& s) const;
+  SimTK::SubsystemIndex getMuscleSubsystemIndex() const { return muscleData_->subsystem; }
 
  private:
   struct CoordinateMap {
@@ -108,6 +136,7 @@ class Model {
 
   void buildMobilizedBodies();
   void buildConstraints();
+  void buildActuators();
   void initializeDefaultState();
 
   ModelDescription description_;
@@ -124,6 +153,8 @@ class Model {
   std::vector<int> treeOrderCoordinates_;
   std::vector<int> qToCoordinate_;
   std::vector<std::pair<std::string, SimTK::ForceIndex>> simulatedForces_;
+  std::unique_ptr<MuscleSystemData> muscleData_;
+  std::vector<int> muscleSlot_;  // description muscle -> z slot, -1 if not simulated
   SimTK::State defaultState_;
 };
 

@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include "core/kinematics/kinematics.h"
+#include "core/muscles/wrap_path.h"
 
 namespace kinesim {
 
@@ -44,14 +45,22 @@ bool isActive(const Model& model, const SimTK::State& s, const PathPointDescript
   return q >= p.rangeMin - 1e-5 && q <= p.rangeMax + 1e-5;
 }
 
+// One per thread for the calls that take no workspace.
+PathWorkspace& getThreadWorkspace() {
+  thread_local PathWorkspace ws;
+  return ws;
+}
+
 }  // namespace
 
 void calcActivePathPoints(const Model& model, const SimTK::State& s,
-                          const GeometryPathDescription& path, std::vector<ActivePathPoint>& out) {
-  out.clear();
+                          const GeometryPathDescription& path, PathWorkspace& ws) {
+  ws.points.clear();
+  ws.active.assign(path.points.size(), 0);
   for (size_t i = 0; i < path.points.size(); ++i) {
     const PathPointDescription& p = path.points[i];
     if (!isActive(model, s, p)) continue;
+    ws.active[i] = 1;
     ActivePathPoint a;
     a.pointIndex = static_cast<int>(i);
     a.body = p.frame.body;
@@ -59,28 +68,61 @@ void calcActivePathPoints(const Model& model, const SimTK::State& s,
         p.type == PathPointType::Moving ? calcMovingLocation(model, s, p) : p.location;
     a.locationInBody = p.frame.X_BF * inFrame;
     a.locationInGround = model.getMobilizedBody(a.body).getBodyTransform(s) * a.locationInBody;
-    out.push_back(a);
+    ws.points.push_back(a);
   }
+  if (!path.wraps.empty()) applyWrapObjects(model, s, path, ws);
+}
+
+void calcActivePathPoints(const Model& model, const SimTK::State& s,
+                          const GeometryPathDescription& path, std::vector<ActivePathPoint>& out) {
+  PathWorkspace& ws = getThreadWorkspace();
+  calcActivePathPoints(model, s, path, ws);
+  out.assign(ws.points.begin(), ws.points.end());
+}
+
+double calcPathLength(const std::vector<ActivePathPoint>& pts) {
+  double length = 0;
+  for (size_t i = 1; i < pts.size(); ++i) {
+    const ActivePathPoint& a = pts[i - 1];
+    const ActivePathPoint& b = pts[i];
+    // Two tangent points of one wrap object: the path runs over its surface
+    // (OpenSim compares wrap objects, not PathWraps).
+    if (a.wrapObject >= 0 && b.wrapObject >= 0 && a.wrapObject == b.wrapObject)
+      length += b.surfaceLength;
+    else
+      length += (b.locationInGround - a.locationInGround).norm();
+  }
+  return length;
 }
 
 double calcPathLength(const Model& model, const SimTK::State& s,
                       const GeometryPathDescription& path) {
-  std::vector<ActivePathPoint> pts;
-  calcActivePathPoints(model, s, path, pts);
-  double length = 0;
-  for (size_t i = 1; i < pts.size(); ++i)
-    length += (pts[i].locationInGround - pts[i - 1].locationInGround).norm();
-  return length;
+  return calcPathLength(model, s, path, getThreadWorkspace());
+}
+
+double calcPathLength(const Model& model, const SimTK::State& s,
+                      const GeometryPathDescription& path, PathWorkspace& ws) {
+  calcActivePathPoints(model, s, path, ws);
+  return calcPathLength(ws.points);
 }
 
 double calcPathLengtheningSpeed(const Model& model, const SimTK::State& s,
                                 const GeometryPathDescription& path) {
-  std::vector<ActivePathPoint> pts;
-  calcActivePathPoints(model, s, path, pts);
-  std::vector<SimTK::Vec3> vel(pts.size());
+  return calcPathLengtheningSpeed(model, s, path, getThreadWorkspace());
+}
+
+double calcPathLengtheningSpeed(const Model& model, const SimTK::State& s,
+                                const GeometryPathDescription& path, PathWorkspace& ws) {
+  calcActivePathPoints(model, s, path, ws);
+  const std::vector<ActivePathPoint>& pts = ws.points;
+  std::vector<SimTK::Vec3>& vel = ws.velocities;
+  vel.resize(pts.size());
   for (size_t i = 0; i < pts.size(); ++i) {
+    // Tangent points move with their wrap object's body (OpenSim's rule: the
+    // surface length's own rate is not added).
     const SimTK::MobilizedBody& mb = model.getMobilizedBody(pts[i].body);
     vel[i] = mb.findStationVelocityInGround(s, pts[i].locationInBody);
+    if (pts[i].isWrapPoint()) continue;
     const PathPointDescription& p = path.points[pts[i].pointIndex];
     if (p.type == PathPointType::Moving) {
       // The point also slides on its body: add R_GF * d(r_F)/dt.
@@ -107,12 +149,19 @@ double calcPathLengtheningSpeed(const Model& model, const SimTK::State& s,
 void addInPathForces(const Model& model, const SimTK::State& s, const GeometryPathDescription& path,
                      double tension, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                      SimTK::Vector& mobilityForces) {
-  std::vector<ActivePathPoint> pts;
-  calcActivePathPoints(model, s, path, pts);
+  addInPathForces(model, s, path, tension, bodyForces, mobilityForces, getThreadWorkspace());
+}
+
+void addInPathForces(const Model& model, const SimTK::State& s, const GeometryPathDescription& path,
+                     double tension, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                     SimTK::Vector& mobilityForces, PathWorkspace& ws) {
+  calcActivePathPoints(model, s, path, ws);
+  const std::vector<ActivePathPoint>& pts = ws.points;
   const SimTK::SimbodyMatterSubsystem& matter = model.getMatter();
   // A moving point pulled by force F (in ground) also pushes on its
   // coordinates: generalized force (R_GF * dr_F/dq_k) . F on q_k.
   auto addMovingPointForce = [&](const ActivePathPoint& a, const SimTK::Vec3& F) {
+    if (a.isWrapPoint()) return;
     const PathPointDescription& p = path.points[a.pointIndex];
     if (p.type != PathPointType::Moving) return;
     const SimTK::Rotation R_GF =
@@ -132,8 +181,9 @@ void addInPathForces(const Model& model, const SimTK::State& s, const GeometryPa
     const double dist = d.norm();
     if (dist < SimTK::Eps) continue;
     const SimTK::Vec3 F = (tension / dist) * d;
-    // As OpenSim: only segments that cross bodies apply forces, and a moving
-    // point at either end of such a segment also pushes its coordinates.
+    // As OpenSim: only segments that cross bodies apply forces (so a wrap's
+    // surface part, on one body, applies none), and a moving point at either
+    // end of such a segment also pushes its coordinates.
     if (a.body == b.body) continue;
     matter.addInStationForce(s, model.getMobilizedBodyIndex(a.body), a.locationInBody, F,
                              bodyForces);
@@ -192,15 +242,37 @@ SimTK::Vector calcCouplingVector(const Model& model, const SimTK::State& s, int 
 
 double calcMomentArm(const Model& model, const SimTK::State& s, const GeometryPathDescription& path,
                      int coordinate) {
+  return calcMomentArm(model, s, path, coordinate, getThreadWorkspace());
+}
+
+double calcMomentArm(const Model& model, const SimTK::State& s, const GeometryPathDescription& path,
+                     int coordinate, PathWorkspace& ws) {
   const SimTK::SimbodyMatterSubsystem& matter = model.getMatter();
   SimTK::Vector_<SimTK::SpatialVec> bodyForces(matter.getNumBodies(), SimTK::SpatialVec(0));
   SimTK::Vector mobilityForces(s.getNU(), 0.0);
-  addInPathForces(model, s, path, 1.0, bodyForces, mobilityForces);
+  addInPathForces(model, s, path, 1.0, bodyForces, mobilityForces, ws);
   SimTK::Vector f;
   matter.multiplyBySystemJacobianTranspose(s, bodyForces, f);
   f += mobilityForces;
   const SimTK::Vector C = calcCouplingVector(model, s, coordinate);
   return ~C * f;
+}
+
+void calcPathPolylineInGround(const Model& model, const SimTK::State& s, const PathWorkspace& ws,
+                              std::vector<SimTK::Vec3>& out) {
+  out.clear();
+  const std::vector<ActivePathPoint>& pts = ws.points;
+  for (size_t i = 0; i < pts.size(); ++i) {
+    const ActivePathPoint& p = pts[i];
+    const bool first = i + 1 < pts.size() && p.isWrapPoint() && pts[i + 1].pathWrap == p.pathWrap;
+    if (first) continue;  // the surface points start at it
+    if (p.isWrapPoint() && static_cast<size_t>(p.pathWrap) < ws.wraps.size()) {
+      const PathWrapResult& w = ws.wraps[p.pathWrap];
+      const SimTK::Transform& X_GB = model.getMobilizedBody(w.body).getBodyTransform(s);
+      for (const SimTK::Vec3& q : w.surfacePoints) out.push_back(X_GB * q);
+    }
+    if (out.empty() || out.back() != p.locationInGround) out.push_back(p.locationInGround);
+  }
 }
 
 }  // namespace kinesim

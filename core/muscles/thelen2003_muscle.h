@@ -72,7 +72,10 @@ class Thelen2003Muscle {
     double passiveFiberForceAlongTendon = 0;
 
     // Stiffnesses (N/m): d(fiber force)/d(fiber length), the same along the
-    // tendon, d(tendon force)/d(tendon length), and the two in series.
+    // tendon, d(tendon force)/d(tendon length), and the two in series. As in
+    // OpenSim they can be NaN in degenerate states (an unpennated fiber of
+    // zero length that lengthens; both stiffnesses 0 for the series value);
+    // the dynamics never use them.
     double fiberStiffness = 0;
     double fiberStiffnessAlongTendon = 0;
     double tendonStiffness = 0;
@@ -176,8 +179,10 @@ class Thelen2003Muscle {
   // through Muscle::getActivation, which reports the clamped value). Newton
   // with step halving, at most maxIterations (OpenSim: 20) steps, tolerance
   // max(1e-8 F_o, 10 SignificantReal) N. If it does not converge at the
-  // minimum fiber length, returns that length with atMinimumFiberLength set;
+  // minimum fiber length, returns that length with atMinimumFiberLength set
+  // (pass `info` to see it; OpenSim logs formatMinimumFiberLengthWarning);
   // otherwise throws kinesim::Error naming the muscle and the failure.
+  // Allocation-free unless it throws.
   double calcEquilibriumFiberLength(double activation, double mtLength, double mtSpeed,
                                     Equilibrium* info = nullptr, int maxIterations = 20) const;
 

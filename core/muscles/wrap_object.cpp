@@ -13,7 +13,10 @@ WrapQuadrant parseWrapQuadrant(const std::string& q) {
   const std::string rest = (q[0] == '-' || q[0] == '+') ? q.substr(1) : q;
   if (rest.size() == 1) {
     const char c = rest[0];
-    const int axis = (c == 'x' || c == 'X') ? 0 : (c == 'y' || c == 'Y') ? 1 : (c == 'z' || c == 'Z') ? 2 : -1;
+    const int axis = (c == 'x' || c == 'X')   ? 0
+                     : (c == 'y' || c == 'Y') ? 1
+                     : (c == 'z' || c == 'Z') ? 2
+                                              : -1;
     if (axis >= 0) return {axis, negative ? -1 : 1};
   }
   throw Error("The wrap quadrant '" + q +
@@ -38,15 +41,14 @@ WrapStatus wrapSegment(const WrapObjectDescription& object, const WrapSettings& 
   out.pointsSet = false;
   switch (object.type) {
     case WrapType::Cylinder:
-      out.status = wrapLineOverCylinder(object.radius, object.length, quadrant,
-                                        settings.singleWrapShortcut, q1, q2, out);
+      out.status = wrapLineOverCylinder(object.radius, object.length, quadrant, settings.singleWrap,
+                                        q1, q2, out);
       break;
     case WrapType::Sphere:
       out.status = wrapLineOverSphere(object.radius, quadrant, q1, q2, out);
       break;
     case WrapType::Ellipsoid:
-      out.status =
-          wrapLineOverEllipsoid(object.dimensions, quadrant, settings.method, q1, q2, out);
+      out.status = wrapLineOverEllipsoid(object.dimensions, quadrant, settings.method, q1, q2, out);
       break;
     case WrapType::Torus:
       throw Error("The wrap object '" + object.name +

@@ -46,13 +46,11 @@ WrapMethod parseWrapMethod(const std::string& method);
 
 struct WrapSettings {
   WrapMethod method = WrapMethod::Hybrid;
-  // OpenSim skips the cylinder's tangency iterations (and samples its
-  // surface path with two points) for a path with exactly one PathWrap, but
-  // only when the model's visualization was turned off through the API
-  // (ModelDisplayHints::disableVisualization). OpenSim's tools and GUI keep
-  // visualization on, so this is false unless a caller reproduces such a
-  // script.
-  bool singleWrapShortcut = false;
+  // The path has exactly one PathWrap. OpenSim (since PR #3125) then skips
+  // the cylinder's tangency passes. (When a script also turns the model's
+  // visualization off, OpenSim keeps only two surface points; the numbers
+  // are the same, so that case needs no setting here.)
+  bool singleWrap = false;
 };
 
 // One segment over one object. Points are in the object's frame inside the

@@ -10,14 +10,14 @@
 namespace kinesim {
 namespace {
 
-struct Run {
+struct CommandResult {
   int status = 0;
   std::string output;
 };
 
-Run runCommand(const std::string& args) {
+CommandResult runCommand(const std::string& args) {
   const std::string cmd = std::string(KINESIM_CMD_PATH) + " " + args + " 2>&1";
-  Run r;
+  CommandResult r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
   std::array<char, 4096> buf;
@@ -28,7 +28,7 @@ Run runCommand(const std::string& args) {
 }
 
 TEST(KinesimCmdInfo, DescribesLeg39) {
-  const Run info = runCommand("info " + test::getSourcePath("models/leg39/leg39.osim"));
+  const CommandResult info = runCommand("info " + test::getSourcePath("models/leg39/leg39.osim"));
   ASSERT_EQ(info.status, 0) << info.output;
   const std::string& o = info.output;
   EXPECT_NE(o.find("Bodies (7)"), std::string::npos) << o;
@@ -44,7 +44,7 @@ TEST(KinesimCmdInfo, DescribesLeg39) {
 }
 
 TEST(KinesimCmdInfo, MissingModelIsAClearError) {
-  const Run r = runCommand("info /nonexistent/model.osim");
+  const CommandResult r = runCommand("info /nonexistent/model.osim");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("/nonexistent/model.osim: cannot open the file"), std::string::npos)
       << r.output;
@@ -54,7 +54,7 @@ TEST(KinesimCmdRunTool, UnknownToolIsAClearError) {
   const std::string dir = test::makeOutputDir("cmd_unknown_tool");
   test::writeFile(dir + "/setup.xml",
                   "<OpenSimDocument Version=\"40000\"><ScaleTool name=\"s\"/></OpenSimDocument>");
-  const Run r = runCommand("run-tool " + dir + "/setup.xml");
+  const CommandResult r = runCommand("run-tool " + dir + "/setup.xml");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("<ScaleTool> is not a tool Kinesim can run"), std::string::npos)
       << r.output;

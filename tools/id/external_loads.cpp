@@ -41,7 +41,8 @@ ExternalLoadsDescription readFromDocument(const xml::Document& d) {
       f.xmlLine = e->GetLineNum();
       f.appliesForce = xml::readBool(d, e, "appliesForce", true);
       // OpenSim 3.x called the enable flag isDisabled.
-      if (xml::findChild(e, "isDisabled")) f.appliesForce = !xml::readBool(d, e, "isDisabled", false);
+      if (xml::findChild(e, "isDisabled"))
+        f.appliesForce = !xml::readBool(d, e, "isDisabled", false);
       f.appliedToBody = xml::readString(e, "applied_to_body");
       f.forceExpressedInBody = xml::readString(e, "force_expressed_in_body", "ground");
       f.pointExpressedInBody = xml::readString(e, "point_expressed_in_body", "ground");
@@ -61,8 +62,7 @@ ExternalLoadsDescription readFromDocument(const xml::Document& d) {
                   "'" + f.name +
                       "' gives a point but no force; a point of application needs a "
                       "<force_identifier>.");
-      if (f.appliedToBody.empty())
-        xml::fail(d, e, "'" + f.name + "' has no <applied_to_body>.");
+      if (f.appliedToBody.empty()) xml::fail(d, e, "'" + f.name + "' has no <applied_to_body>.");
       out.forces.push_back(std::move(f));
     }
   }
@@ -91,8 +91,7 @@ SimTK::MobilizedBodyIndex findBody(const Model& model, const ExternalLoadsDescri
 
 // The three data columns whose labels start with the identifier.
 std::array<int, 3> findColumns(const ExternalLoadsDescription& d, const ExternalForceDescription& f,
-                               const Table& data, const std::string& identifier,
-                               const char* what) {
+                               const Table& data, const std::string& identifier, const char* what) {
   std::vector<int> found;
   std::string labels;
   for (int c = 0; c < data.getNumColumns(); ++c) {

@@ -31,10 +31,10 @@ struct ExternalForceDescription {
   std::string appliedToBody;
   std::string forceExpressedInBody = "ground";
   std::string pointExpressedInBody = "ground";
-  std::string forceIdentifier;  // "" = no force
-  std::string pointIdentifier;  // "" = the body origin
+  std::string forceIdentifier;   // "" = no force
+  std::string pointIdentifier;   // "" = the body origin
   std::string torqueIdentifier;  // "" = no torque
-  std::string dataSourceName;   // kept for writing back; not checked
+  std::string dataSourceName;    // kept for writing back; not checked
   int xmlLine = 0;
 };
 
@@ -61,8 +61,7 @@ class ExternalLoads {
   // when a body is unknown or an identifier does not match exactly three
   // columns, and for data whose times are not increasing or whose used
   // values are not finite.
-  ExternalLoads(const Model& model, const ExternalLoadsDescription& description,
-                const Table& data);
+  ExternalLoads(const Model& model, const ExternalLoadsDescription& description, const Table& data);
 
   // Forces that apply (appliesForce true).
   int getNumForces() const { return static_cast<int>(forces_.size()); }

@@ -99,9 +99,8 @@ void requireSimulatedForces(const Model& model, const ForceSelection& selection,
 void applyForceSelection(const Model& model, const ForceSelection& selection, SimTK::State& s) {
   for (const ForceEntry& f : model.getDescription().forceSet) {
     if (!model.isForceSimulated(f.name)) continue;
-    const bool in =
-        std::find(selection.included.begin(), selection.included.end(), f.name) !=
-        selection.included.end();
+    const bool in = std::find(selection.included.begin(), selection.included.end(), f.name) !=
+                    selection.included.end();
     model.setForceEnabled(s, f.name, in);
   }
 }

@@ -20,13 +20,16 @@ constexpr const char* kToolElement = "InverseDynamicsTool";
 // Elements of OpenSim's InverseDynamicsTool (and its DynamicsTool base) that
 // Kinesim reads.
 const std::set<std::string>& getKnownElements() {
-  static const std::set<std::string> known = {
-      "results_directory",      "model_file",
-      "time_range",             "forces_to_exclude",
-      "external_loads_file",    "coordinates_file",
-      "lowpass_cutoff_frequency_for_coordinates",
-      "output_gen_force_file",  "joints_to_report_body_forces",
-      "output_body_forces_file"};
+  static const std::set<std::string> known = {"results_directory",
+                                              "model_file",
+                                              "time_range",
+                                              "forces_to_exclude",
+                                              "external_loads_file",
+                                              "coordinates_file",
+                                              "lowpass_cutoff_frequency_for_coordinates",
+                                              "output_gen_force_file",
+                                              "joints_to_report_body_forces",
+                                              "output_body_forces_file"};
   return known;
 }
 
@@ -58,8 +61,7 @@ InverseDynamicsSettings readFromDocument(const xml::Document& d) {
   s.externalLoadsFile = xml::readString(tool, "external_loads_file", s.externalLoadsFile);
   s.resultsDirectory = xml::readString(tool, "results_directory", s.resultsDirectory);
   s.outputGenForceFile = xml::readString(tool, "output_gen_force_file", s.outputGenForceFile);
-  s.outputBodyForcesFile =
-      xml::readString(tool, "output_body_forces_file", s.outputBodyForcesFile);
+  s.outputBodyForcesFile = xml::readString(tool, "output_body_forces_file", s.outputBodyForcesFile);
   s.lowpassCutoffFrequency = xml::readDouble(d, tool, "lowpass_cutoff_frequency_for_coordinates",
                                              s.lowpassCutoffFrequency);
   if (std::isnan(s.lowpassCutoffFrequency))
@@ -152,8 +154,7 @@ std::string formatInverseDynamicsSettings(const InverseDynamicsSettings& s) {
   // OpenSim's property order.
   add("results_directory", s.resultsDirectory);
   add("model_file", s.modelFile);
-  add("time_range",
-      xml::formatNumber(s.timeRange[0]) + " " + xml::formatNumber(s.timeRange[1]));
+  add("time_range", xml::formatNumber(s.timeRange[0]) + " " + xml::formatNumber(s.timeRange[1]));
   add("forces_to_exclude", joinWords(s.forcesToExclude));
   add("external_loads_file", s.externalLoadsFile);
   add("coordinates_file", s.coordinatesFile);

@@ -11,8 +11,7 @@ InertiaCorrection::InertiaCorrection(const Model& model) : model_(model) {
     const std::array<double, 6>& i = body.inertia;      // xx yy zz xy xz yz
     const SimTK::SymMat33 file(i[0], i[3], i[1], i[4], i[5], i[2]);
     if (SimTK::Inertia::isValidInertiaMatrix(file)) continue;
-    const SimTK::MassProperties built =
-        model.getMobilizedBody(b).getBodyMassProperties(s);
+    const SimTK::MassProperties built = model.getMobilizedBody(b).getBodyMassProperties(s);
     const SimTK::SymMat33 central = built.calcCentralInertia().asSymMat33();
     bodies_.push_back({body.name, model.getMobilizedBodyIndex(b), SimTK::Mat33(file - central)});
   }
@@ -24,8 +23,7 @@ std::vector<std::string> InertiaCorrection::getBodyNames() const {
   return names;
 }
 
-void InertiaCorrection::apply(const SimTK::State& s,
-                              const SimTK::Vector_<SimTK::SpatialVec>& A_GB,
+void InertiaCorrection::apply(const SimTK::State& s, const SimTK::Vector_<SimTK::SpatialVec>& A_GB,
                               SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
   const SimTK::SimbodyMatterSubsystem& matter = model_.getMatter();
   for (const Entry& e : bodies_) {
@@ -33,7 +31,7 @@ void InertiaCorrection::apply(const SimTK::State& s,
     const SimTK::Rotation& R_GB = body.getBodyRotation(s);
     const SimTK::Vec3& w_G = body.getBodyAngularVelocity(s);
     const SimTK::Vec3& a_G = A_GB[e.mobod][0];
-    const SimTK::Mat33 dI_G = R_GB * e.dI_B * ~R_GB;
+    const SimTK::Mat33 dI_G = R_GB.asMat33() * e.dI_B * ~R_GB.asMat33();
     const SimTK::Vec3 moment = dI_G * a_G + w_G % (dI_G * w_G);
     bodyForces[e.mobod][0] -= moment;
   }

@@ -76,7 +76,7 @@ TEST(ExportsTest, NmListsOnlyOurApiAndStandardLibraryInstances) {
   // C++ standard library's templates (they keep default visibility), and the
   // markers the linker adds to every shared library.
   const std::regex allowed(
-      "_ZN?K?7kinesim5cvode.*|_ZT[VIS]N7kinesim5cvode.*|_Z[NT]?[VIS]?K?N?St.*|_ZN?K?9__gnu_cxx.*|"
+      "_ZN?K?7kinesim5cvode.*|_ZT[VIS]N7kinesim5cvode.*|_Z[NTZ]?[VIS]?K?N?St.*|_ZN?K?9__gnu_cxx.*|"
       "_init|_fini|_edata|_end|__bss_start");
   int ours = 0;
   for (const std::string& name : names) {

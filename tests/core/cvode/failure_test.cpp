@@ -44,7 +44,8 @@ TEST(FailureTest, NaNDerivativeNamesTimeComponentAndCause) {
   const std::string message = failureOf(system, 1, y);
   std::printf("NaN derivative: %s\n", message.c_str());
   EXPECT_TRUE(contains(message, "CVODE failed at t = 0.3")) << message;
-  EXPECT_TRUE(contains(message, "derivative function failed repeatedly")) << message;
+  // CVODE shrinks its steps to stay short of t = 0.3 until t stops advancing.
+  EXPECT_TRUE(contains(message, "step size fell below the round-off of t")) << message;
   EXPECT_TRUE(contains(message, "y'[1] = nan")) << message;
   EXPECT_TRUE(contains(message, "(step size ")) << message;
   // y is left at the last accepted state, on the exact solution.
@@ -62,6 +63,23 @@ TEST(FailureTest, NaNAtTheStartIsAFirstEvaluationFailure) {
   EXPECT_TRUE(contains(message, "CVODE failed at t = 0 s")) << message;
   EXPECT_TRUE(contains(message, "failed at the first evaluation")) << message;
   EXPECT_EQ(y[0], 1.0);
+}
+
+TEST(FailureTest, ErrorTestFailureAtTheMinimumStepIsReported) {
+  LambdaOde system(1, [](double t, const double*, double* ydot) {
+    ydot[0] = 50 * std::cos(50 * t);
+    return true;
+  });
+  Options options;
+  options.relativeTolerance = 1e-10;
+  options.absoluteTolerance = 1e-12;
+  options.minStep = 0.5;  // far too coarse for a 50 rad/s oscillation
+  double y[1] = {0};
+  const std::string message = failureOf(system, 10, y, options);
+  std::printf("error test: %s\n", message.c_str());
+  EXPECT_TRUE(contains(message, "CVODE failed at t = 0 s: the error test failed repeatedly"))
+      << message;
+  EXPECT_TRUE(contains(message, "[CV_ERR_FAILURE] (step size 0.5)")) << message;
 }
 
 TEST(FailureTest, ReturningFalseIsRetriedWithSmallerSteps) {

@@ -19,7 +19,7 @@ using test::SimbodyOde;
 constexpr double kEnd = 3.0;  // s: about 1.5 periods
 constexpr double kAccuracy = 1e-8;
 
-struct Run {
+struct RunSummary {
   double angle = 0;
   double energyDrift = 0;
   long steps = 0;
@@ -27,7 +27,7 @@ struct Run {
   double worstConstraintError = 0;
 };
 
-Run runSimbody(const Pendulum& pendulum, SimTK::Integrator& integrator) {
+RunSummary runSimbody(const Pendulum& pendulum, SimTK::Integrator& integrator) {
   const SimTK::State initial = pendulum.makeInitialState();
   integrator.setAccuracy(kAccuracy);
   SimTK::TimeStepper stepper(pendulum.getSystem(), integrator);
@@ -36,7 +36,7 @@ Run runSimbody(const Pendulum& pendulum, SimTK::Integrator& integrator) {
   SimTK::State final = integrator.getState();
   pendulum.getSystem().realize(final, SimTK::Stage::Position);
   EXPECT_EQ(final.getTime(), kEnd);
-  Run run;
+  RunSummary run;
   run.angle = pendulum.getAngle(final);
   run.energyDrift = std::abs(pendulum.getEnergy(final) - pendulum.getEnergy(initial));
   run.steps = integrator.getNumStepsTaken();
@@ -44,24 +44,24 @@ Run runSimbody(const Pendulum& pendulum, SimTK::Integrator& integrator) {
   return run;
 }
 
-Run runRungeKuttaMerson(const Pendulum& pendulum) {
+RunSummary runRungeKuttaMerson(const Pendulum& pendulum) {
   SimTK::RungeKuttaMersonIntegrator integrator(pendulum.getSystem());
   return runSimbody(pendulum, integrator);
 }
 
 // CPodes is Simbody's own copy of SUNDIALS code: the one that aborts when it
 // picks up SUNDIALS 6's N_V* functions.
-Run runCPodes(const Pendulum& pendulum) {
+RunSummary runCPodes(const Pendulum& pendulum) {
   SimTK::CPodesIntegrator integrator(pendulum.getSystem(), SimTK::CPodes::BDF,
                                      SimTK::CPodes::Newton);
   return runSimbody(pendulum, integrator);
 }
 
-Run runCvode(const Pendulum& pendulum) {
+RunSummary runCvode(const Pendulum& pendulum, double projectionAccuracy = kAccuracy) {
   const SimTK::State initial = pendulum.makeInitialState();
   struct Checked : SimbodyOde {
-    Checked(const Pendulum& p, const SimTK::State& s)
-        : SimbodyOde(p.getSystem(), s, kAccuracy), pendulum(p) {}
+    Checked(const Pendulum& p, const SimTK::State& s, double accuracy)
+        : SimbodyOde(p.getSystem(), s, accuracy), pendulum(p) {}
     StepAction handleStep(double t, double* y) override {
       const StepAction action = SimbodyOde::handleStep(t, y);
       worstConstraintError =
@@ -70,7 +70,7 @@ Run runCvode(const Pendulum& pendulum) {
     }
     const Pendulum& pendulum;
     double worstConstraintError = 0;
-  } system(pendulum, initial);
+  } system(pendulum, initial, projectionAccuracy);
 
   Options options;
   options.relativeTolerance = kAccuracy;
@@ -79,7 +79,7 @@ Run runCvode(const Pendulum& pendulum) {
   const Result result = integrate(system, 0, kEnd, &y[0], options);
   EXPECT_EQ(result.finalTime, kEnd);
   EXPECT_EQ(result.restarts, system.projections);
-  Run run;
+  RunSummary run;
   run.angle = pendulum.getAngle(system.getState());
   run.energyDrift = std::abs(pendulum.getEnergy(system.getState()) - pendulum.getEnergy(initial));
   run.steps = result.steps;
@@ -88,26 +88,26 @@ Run runCvode(const Pendulum& pendulum) {
   return run;
 }
 
-void print(const char* what, const Run& run) {
+void print(const char* what, const RunSummary& run) {
   std::printf(
       "%-28s angle %.9f rad, energy drift %.2e J, %ld steps, %ld restarts, "
       "constraint error %.1e\n",
       what, run.angle, run.energyDrift, run.steps, run.restarts, run.worstConstraintError);
 }
 
-void expectAgreement(const Run& run, const Run& reference, const char* what) {
+void expectAgreement(const RunSummary& run, const RunSummary& reference, const char* what) {
   EXPECT_NEAR(run.angle, reference.angle, 1e-5) << what;
   EXPECT_LT(run.energyDrift, 1e-5) << what;
 }
 
 TEST(SimbodyInteropTest, SimbodyThenCvodeThenSimbodyInOneProcess) {
   const Pendulum pendulum(false);
-  const Run merson1 = runRungeKuttaMerson(pendulum);
-  const Run cpodes1 = runCPodes(pendulum);
-  const Run cvode1 = runCvode(pendulum);
-  const Run merson2 = runRungeKuttaMerson(pendulum);
-  const Run cpodes2 = runCPodes(pendulum);
-  const Run cvode2 = runCvode(pendulum);
+  const RunSummary merson1 = runRungeKuttaMerson(pendulum);
+  const RunSummary cpodes1 = runCPodes(pendulum);
+  const RunSummary cvode1 = runCvode(pendulum);
+  const RunSummary merson2 = runRungeKuttaMerson(pendulum);
+  const RunSummary cpodes2 = runCPodes(pendulum);
+  const RunSummary cvode2 = runCvode(pendulum);
   print("Simbody RK Merson", merson1);
   print("Simbody CPodes", cpodes1);
   print("CVODE", cvode1);
@@ -133,10 +133,13 @@ TEST(SimbodyInteropTest, SimbodyThenCvodeThenSimbodyInOneProcess) {
 TEST(SimbodyInteropTest, ConstrainedPendulumIsProjectedInHandleStep) {
   const Pendulum pinned(false);
   const Pendulum rod(true);
-  const Run reference = runRungeKuttaMerson(pinned);
-  const Run cvode = runCvode(rod);
-  const Run merson = runRungeKuttaMerson(rod);
-  const Run cpodes = runCPodes(rod);
+  const RunSummary reference = runRungeKuttaMerson(pinned);
+  // Projecting at the integration accuracy itself would restart CVODE on
+  // nearly every step, each time back at order 1 (> 1e5 steps here); a 10x
+  // looser projection restarts it a few dozen times.
+  const RunSummary cvode = runCvode(rod, 10 * kAccuracy);
+  const RunSummary merson = runRungeKuttaMerson(rod);
+  const RunSummary cpodes = runCPodes(rod);
   print("pin, Simbody RK Merson", reference);
   print("rod, CVODE + projection", cvode);
   print("rod, Simbody RK Merson", merson);
@@ -146,7 +149,7 @@ TEST(SimbodyInteropTest, ConstrainedPendulumIsProjectedInHandleStep) {
   expectAgreement(cvode, reference, "rod, CVODE");
   expectAgreement(merson, reference, "rod, RK Merson");
   expectAgreement(cpodes, reference, "rod, CPodes");
-  EXPECT_LT(cvode.worstConstraintError, 1e-7);
+  EXPECT_LT(cvode.worstConstraintError, 2e-7);
   EXPECT_GT(cvode.restarts, 0);  // the rod drifts, and handleStep corrected it
 }
 

@@ -1,0 +1,335 @@
+#include "tools/ik/ik_objective.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/log.h"
+
+namespace kinesim {
+
+namespace {
+
+constexpr int kMaxCouplerArguments = 8;
+
+}  // namespace
+
+InverseKinematicsObjective::InverseKinematicsObjective(const Model& model,
+                                                       const InverseKinematicsProblem& problem)
+    : problem_(problem), kinematics_(model.getDescription()) {
+  eliminate_ = std::isinf(problem_.constraintWeight);
+  buildVariables(model);
+  const int nm = static_cast<int>(problem_.markers.size());
+  observed_.assign(nm, SimTK::Vec3(SimTK::NaN));
+  markerScale_.assign(nm, 0.0);
+  references_.assign(problem_.coordinateGoals.size(), 0.0);
+}
+
+void InverseKinematicsObjective::buildVariables(const Model& model) {
+  const ModelDescription& m = model.getDescription();
+  const int nc = static_cast<int>(m.coordinates.size());
+  const SimTK::State& s0 = model.getDefaultState();
+  roles_.assign(nc, Role::Variable);
+  fixedValues_.assign(nc, 0.0);
+  lockValues_.assign(nc, 0.0);
+  prescribedFunctions_.assign(nc, nullptr);
+  q_.assign(nc, 0.0);
+  for (int c = 0; c < nc; ++c) {
+    const CoordinateDescription& cd = m.coordinates[c];
+    // The lock holds the value the coordinate had when it was locked: its
+    // default (Model builds the lock constraints that way).
+    lockValues_[c] = cd.defaultValue;
+    if (cd.prescribed && cd.prescribedFunction) prescribedFunctions_[c] = cd.prescribedFunction;
+    if (problem_.lockedWithTask[c]) {
+      roles_[c] = Role::Fixed;
+      fixedValues_[c] = s0.getQ()[model.getCoordinateQIndex(c)];
+    } else if (eliminate_ && cd.locked) {
+      roles_[c] = Role::Fixed;
+      fixedValues_[c] = lockValues_[c];
+    } else if (eliminate_ && prescribedFunctions_[c]) {
+      roles_[c] = Role::Fixed;  // value set per frame
+    }
+  }
+
+  std::vector<Coupler> pending;
+  for (const CouplerDescription& cp : m.couplers) {
+    if (!cp.enforced) continue;
+    Coupler k;
+    k.dependent = cp.dependentCoordinate;
+    k.independents = cp.independentCoordinates;
+    k.scale = cp.scaleFactor;
+    k.function = cp.function;
+    if (static_cast<int>(k.independents.size()) > kMaxCouplerArguments)
+      throw Error(m.sourcePath + ": the coupler '" + cp.name + "' has more than " +
+                  std::to_string(kMaxCouplerArguments) + " independent coordinates.");
+    if (eliminate_) {
+      const std::string& dep = m.coordinates[k.dependent].name;
+      if (roles_[k.dependent] != Role::Variable)
+        throw Error(m.sourcePath + ": with constraint_weight Infinity, the coupler '" + cp.name +
+                    "' would have to move '" + dep +
+                    "', which is locked, prescribed or coupled twice; Kinesim holds couplers "
+                    "exactly only when their dependent coordinate is otherwise free. Use a "
+                    "finite constraint_weight (e.g. 20) for this model.");
+      roles_[k.dependent] = Role::Dependent;
+      if (m.coordinates[k.dependent].clamped)
+        log::warn(m.sourcePath + ": '" + dep +
+                  "' is clamped and follows a coupler; with constraint_weight Infinity its "
+                  "range is not enforced.");
+    }
+    pending.push_back(std::move(k));
+  }
+  // Dependency order, so a coupler whose independent is itself dependent
+  // comes after the coupler that sets it.
+  if (eliminate_) {
+    std::vector<bool> known(nc);
+    for (int c = 0; c < nc; ++c) known[c] = roles_[c] != Role::Dependent;
+    while (!pending.empty()) {
+      bool progress = false;
+      for (size_t i = 0; i < pending.size(); ++i) {
+        const Coupler& k = pending[i];
+        const bool ready = std::all_of(k.independents.begin(), k.independents.end(),
+                                       [&](int c) { return known[c]; });
+        if (!ready) continue;
+        known[k.dependent] = true;
+        couplers_.push_back(k);
+        pending.erase(pending.begin() + static_cast<long>(i));
+        progress = true;
+        break;
+      }
+      if (!progress)
+        throw Error(m.sourcePath +
+                    ": the couplers depend on each other in a cycle; with constraint_weight "
+                    "Infinity Kinesim cannot hold them. Use a finite constraint_weight.");
+    }
+  } else {
+    couplers_ = std::move(pending);
+  }
+
+  variableIndex_.assign(nc, -1);
+  for (int c = 0; c < nc; ++c) {
+    if (roles_[c] != Role::Variable) continue;
+    variableIndex_[c] = static_cast<int>(variableCoordinates_.size());
+    variableCoordinates_.push_back(c);
+    const CoordinateDescription& cd = m.coordinates[c];
+    lower_.push_back(cd.clamped ? cd.rangeMin : -SimTK::Infinity);
+    upper_.push_back(cd.clamped ? cd.rangeMax : SimTK::Infinity);
+  }
+  const int nv = getNumVariables();
+  dqdx_.assign(static_cast<size_t>(nc) * nv, 0.0);
+  for (int c = 0; c < nc; ++c)
+    if (variableIndex_[c] >= 0) dqdx_[static_cast<size_t>(c) * nv + variableIndex_[c]] = 1;
+
+  numResiduals_ =
+      3 * static_cast<int>(problem_.markers.size()) + static_cast<int>(problem_.coordinateGoals.size());
+  const double wc = problem_.constraintWeight;
+  if (!eliminate_ && wc > 0) {
+    constraintScale_ = std::sqrt(wc);
+    for (int c = 0; c < nc; ++c) {
+      if (roles_[c] != Role::Variable) continue;
+      if (m.coordinates[c].locked) lockRows_.push_back(c);
+      if (prescribedFunctions_[c]) prescribedRows_.push_back(c);
+    }
+    numResiduals_ += static_cast<int>(couplers_.size() + lockRows_.size() + prescribedRows_.size());
+  }
+}
+
+void InverseKinematicsObjective::setFrame(double time, double prescribedTime,
+                                          const SimTK::Vec3* observed) {
+  const int nm = static_cast<int>(problem_.markers.size());
+  double total = 0;
+  numObserved_ = 0;
+  for (int k = 0; k < nm; ++k) {
+    observed_[k] = observed[k];
+    if (!observed_[k].isFinite()) continue;
+    ++numObserved_;
+    total += problem_.markers[k].weight;
+  }
+  for (int k = 0; k < nm; ++k) {
+    const double w = problem_.markers[k].weight;
+    markerScale_[k] = observed_[k].isFinite() && w > 0 && total > 0 ? std::sqrt(w / total) : 0.0;
+  }
+  for (size_t j = 0; j < references_.size(); ++j)
+    references_[j] = problem_.coordinateGoals[j].reference->calcValue(time);
+  prescribedTime_ = prescribedTime;
+  for (size_t c = 0; c < roles_.size(); ++c)
+    if (roles_[c] == Role::Fixed && prescribedFunctions_[c] && !problem_.lockedWithTask[c])
+      fixedValues_[c] = prescribedFunctions_[c]->calcValue(prescribedTime);
+}
+
+void InverseKinematicsObjective::expandVariables(const double* x, double* q) const {
+  const int nc = static_cast<int>(roles_.size());
+  for (int c = 0; c < nc; ++c)
+    q[c] = variableIndex_[c] >= 0 ? x[variableIndex_[c]] : fixedValues_[c];
+  if (!eliminate_) return;
+  double args[kMaxCouplerArguments];
+  for (const Coupler& k : couplers_) {
+    for (size_t i = 0; i < k.independents.size(); ++i) args[i] = q[k.independents[i]];
+    q[k.dependent] = k.scale * k.function->calcValue(args);
+  }
+}
+
+void InverseKinematicsObjective::extractVariables(const double* q, double* x) const {
+  for (size_t v = 0; v < variableCoordinates_.size(); ++v) x[v] = q[variableCoordinates_[v]];
+}
+
+void InverseKinematicsObjective::calcCoordinates(const double* x, bool withDerivatives) {
+  expandVariables(x, q_.data());
+  if (!eliminate_ || !withDerivatives) return;
+  const int nv = getNumVariables();
+  double args[kMaxCouplerArguments];
+  for (const Coupler& k : couplers_) {
+    const int na = static_cast<int>(k.independents.size());
+    for (int i = 0; i < na; ++i) args[i] = q_[k.independents[i]];
+    double* row = &dqdx_[static_cast<size_t>(k.dependent) * nv];
+    std::fill(row, row + nv, 0.0);
+    for (int i = 0; i < na; ++i) {
+      const double d = k.scale * k.function->calcPartialDerivative(&i, 1, args);
+      const double* src = &dqdx_[static_cast<size_t>(k.independents[i]) * nv];
+      for (int v = 0; v < nv; ++v) row[v] += d * src[v];
+    }
+  }
+}
+
+void InverseKinematicsObjective::addCoordinateDerivative(int c, double a, double* row) const {
+  const int v = variableIndex_[c];
+  if (v >= 0) {
+    row[v] += a;
+  } else if (roles_[c] == Role::Dependent) {
+    const int nv = getNumVariables();
+    const double* d = &dqdx_[static_cast<size_t>(c) * nv];
+    for (int j = 0; j < nv; ++j) row[j] += a * d[j];
+  }
+}
+
+int InverseKinematicsObjective::addConstraintRows(const double* q, double* r, double* J) const {
+  if (constraintScale_ == 0) return 0;
+  const int nv = getNumVariables();
+  const double s = constraintScale_;
+  int i = 0;
+  double args[kMaxCouplerArguments];
+  for (const Coupler& k : couplers_) {
+    const int na = static_cast<int>(k.independents.size());
+    for (int a = 0; a < na; ++a) args[a] = q[k.independents[a]];
+    r[i] = s * (k.scale * k.function->calcValue(args) - q[k.dependent]);
+    if (J) {
+      double* row = J + static_cast<size_t>(i) * nv;
+      for (int a = 0; a < na; ++a)
+        addCoordinateDerivative(k.independents[a],
+                                s * k.scale * k.function->calcPartialDerivative(&a, 1, args), row);
+      addCoordinateDerivative(k.dependent, -s, row);
+    }
+    ++i;
+  }
+  for (int c : lockRows_) {
+    r[i] = s * (q[c] - lockValues_[c]);
+    if (J) addCoordinateDerivative(c, s, J + static_cast<size_t>(i) * nv);
+    ++i;
+  }
+  for (int c : prescribedRows_) {
+    r[i] = s * (q[c] - prescribedFunctions_[c]->calcValue(prescribedTime_));
+    if (J) addCoordinateDerivative(c, s, J + static_cast<size_t>(i) * nv);
+    ++i;
+  }
+  return i;
+}
+
+void InverseKinematicsObjective::calcResiduals(const double* x, double* r, double* J) {
+  calcCoordinates(x, J != nullptr);
+  const double* q = q_.data();
+  kinematics_.calcPose(q, J != nullptr);
+  const int nv = getNumVariables();
+  if (J) std::fill(J, J + static_cast<size_t>(numResiduals_) * nv, 0.0);
+  int i = 0;
+  const int nm = static_cast<int>(problem_.markers.size());
+  for (int k = 0; k < nm; ++k, i += 3) {
+    const double s = markerScale_[k];
+    if (s == 0) {
+      r[i] = r[i + 1] = r[i + 2] = 0;
+      continue;
+    }
+    const IKMarkerGoal& g = problem_.markers[k];
+    const SimTK::Vec3 p = kinematics_.findStationLocation(g.body, g.stationInBody);
+    const SimTK::Vec3 e = p - observed_[k];
+    r[i] = s * e[0];
+    r[i + 1] = s * e[1];
+    r[i + 2] = s * e[2];
+    if (!J) continue;
+    double* rows = J + static_cast<size_t>(i) * nv;
+    for (int c : kinematics_.getCoordinatesMovingBody(g.body)) {
+      const SimTK::Vec3 d = s * kinematics_.calcStationDerivative(c, p);
+      const int v = variableIndex_[c];
+      if (v >= 0) {  // the common case, without the general path's loop
+        rows[v] += d[0];
+        rows[nv + v] += d[1];
+        rows[2 * nv + v] += d[2];
+      } else {
+        addCoordinateDerivative(c, d[0], rows);
+        addCoordinateDerivative(c, d[1], rows + nv);
+        addCoordinateDerivative(c, d[2], rows + 2 * nv);
+      }
+    }
+  }
+  for (size_t j = 0; j < problem_.coordinateGoals.size(); ++j, ++i) {
+    const IKCoordinateGoal& g = problem_.coordinateGoals[j];
+    const double s = std::sqrt(g.weight);
+    r[i] = s * (q[g.coordinate] - references_[j]);
+    if (J) addCoordinateDerivative(g.coordinate, s, J + static_cast<size_t>(i) * nv);
+  }
+  addConstraintRows(q, r + i, J ? J + static_cast<size_t>(i) * nv : nullptr);
+}
+
+double InverseKinematicsObjective::calcObjectiveAtCoordinates(const double* q) {
+  kinematics_.calcPose(q, false);
+  double sum = 0;
+  const int nm = static_cast<int>(problem_.markers.size());
+  for (int k = 0; k < nm; ++k) {
+    if (markerScale_[k] == 0) continue;
+    const IKMarkerGoal& g = problem_.markers[k];
+    const SimTK::Vec3 e = kinematics_.findStationLocation(g.body, g.stationInBody) - observed_[k];
+    sum += markerScale_[k] * markerScale_[k] * e.normSqr();
+  }
+  for (size_t j = 0; j < problem_.coordinateGoals.size(); ++j) {
+    const IKCoordinateGoal& g = problem_.coordinateGoals[j];
+    const double d = q[g.coordinate] - references_[j];
+    sum += g.weight * d * d;
+  }
+  std::vector<double> r(couplers_.size() + lockRows_.size() + prescribedRows_.size());
+  addConstraintRows(q, r.data(), nullptr);
+  for (double v : r) sum += v * v;
+  return 0.5 * sum;
+}
+
+std::vector<double> InverseKinematicsObjective::calcConstraintErrors(const double* q) const {
+  std::vector<double> out;
+  double args[kMaxCouplerArguments];
+  for (const Coupler& k : couplers_) {
+    for (size_t a = 0; a < k.independents.size(); ++a) args[a] = q[k.independents[a]];
+    out.push_back(k.scale * k.function->calcValue(args) - q[k.dependent]);
+  }
+  for (size_t c = 0; c < roles_.size(); ++c) {
+    const bool lockRow = std::find(lockRows_.begin(), lockRows_.end(), static_cast<int>(c)) !=
+                         lockRows_.end();
+    const bool heldLock = eliminate_ && roles_[c] == Role::Fixed && !prescribedFunctions_[c] &&
+                          !problem_.lockedWithTask[c];
+    if (lockRow || heldLock) out.push_back(q[c] - lockValues_[c]);
+  }
+  for (size_t c = 0; c < roles_.size(); ++c)
+    if (prescribedFunctions_[c] && !problem_.lockedWithTask[c])
+      out.push_back(q[c] - prescribedFunctions_[c]->calcValue(prescribedTime_));
+  return out;
+}
+
+void InverseKinematicsObjective::calcMarkerErrors(const double* q, double* squaredErrors,
+                                                  SimTK::Vec3* locations) {
+  kinematics_.calcPose(q, false);
+  const int nm = static_cast<int>(problem_.markers.size());
+  for (int k = 0; k < nm; ++k) {
+    const IKMarkerGoal& g = problem_.markers[k];
+    const SimTK::Vec3 p = kinematics_.findStationLocation(g.body, g.stationInBody);
+    if (locations) locations[k] = p;
+    if (squaredErrors)
+      squaredErrors[k] = observed_[k].isFinite() ? (p - observed_[k]).normSqr() : 0.0;
+  }
+}
+
+}  // namespace kinesim

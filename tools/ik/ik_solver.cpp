@@ -1,0 +1,218 @@
+#include "tools/ik/ik_solver.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+#include "core/io/xml.h"
+#include "core/log.h"
+#include "tools/ik/ik_report.h"
+
+namespace kinesim {
+
+namespace {
+
+// The row nearest to t (ties to the later row), as OpenSim's
+// getNearestRowIndexForTime. Times are increasing.
+int findNearestRow(const std::vector<double>& times, double t) {
+  const auto it = std::lower_bound(times.begin(), times.end(), t);
+  if (it == times.begin()) return 0;
+  if (it == times.end()) return static_cast<int>(times.size()) - 1;
+  const int after = static_cast<int>(it - times.begin());
+  return t - times[after - 1] < times[after] - t ? after - 1 : after;
+}
+
+// A frame far from the previous solution (the first one, from the model's
+// initial pose) may need more iterations than a warm-started one.
+constexpr int kMaxIterationsPerFrame = 500;
+
+}  // namespace
+
+InverseKinematicsSolver::InverseKinematicsSolver(const Model& model, MarkerData markers,
+                                                 Table coordinates,
+                                                 const std::vector<IKTask>& tasks,
+                                                 double constraintWeight, std::string where)
+    : model_(model),
+      markers_(std::move(markers)),
+      coordinates_(std::move(coordinates)),
+      tasks_(tasks),
+      constraintWeight_(constraintWeight),
+      where_(where.empty() ? markers_.sourcePath : std::move(where)) {
+  if (markers_.getNumFrames() == 0)
+    throw Error(markers_.sourcePath + ": the marker file has no frames.");
+  LeastSquaresOptions o;
+  o.maxIterations = kMaxIterationsPerFrame;
+  leastSquares_.setOptions(o);
+  setTimeRange(-SimTK::Infinity, SimTK::Infinity);
+  rebuild();
+}
+
+InverseKinematicsSolver::InverseKinematicsSolver(const Model& model, MarkerData markers,
+                                                 Table coordinates,
+                                                 const InverseKinematicsSettings& settings)
+    : InverseKinematicsSolver(model, std::move(markers), std::move(coordinates), settings.tasks,
+                              settings.constraintWeight,
+                              settings.setupFile.empty() ? settings.name : settings.setupFile) {
+  setTimeRange(settings.timeRange[0], settings.timeRange[1]);
+}
+
+InverseKinematicsSolver::~InverseKinematicsSolver() = default;
+
+void InverseKinematicsSolver::rebuild() {
+  const Table* coords = coordinates_.getNumColumns() > 0 ? &coordinates_ : nullptr;
+  auto problem = std::make_unique<InverseKinematicsProblem>(buildInverseKinematicsProblem(
+      model_, markers_, coords, tasks_, constraintWeight_, where_));
+  objective_ = std::make_unique<InverseKinematicsObjective>(model_, *problem);
+  problem_ = std::move(problem);
+  observed_.assign(problem_->markers.size(), SimTK::Vec3(SimTK::NaN));
+}
+
+const InverseKinematicsProblem& InverseKinematicsSolver::getProblem() const { return *problem_; }
+
+void InverseKinematicsSolver::setTasks(const std::vector<IKTask>& tasks) {
+  std::vector<IKTask> previous = std::move(tasks_);
+  tasks_ = tasks;
+  try {
+    rebuild();
+  } catch (...) {
+    tasks_ = std::move(previous);
+    throw;
+  }
+}
+
+void InverseKinematicsSolver::setTaskWeight(IKTaskType type, const std::string& name,
+                                            double weight) {
+  if (!std::isfinite(weight) || weight < 0)
+    throw Error("the weight " + xml::formatNumber(weight) + " of the task '" + name +
+                "' must be a finite number >= 0.");
+  std::vector<IKTask> tasks = tasks_;
+  auto it = std::find_if(tasks.begin(), tasks.end(),
+                         [&](const IKTask& t) { return t.type == type && t.name == name; });
+  if (it == tasks.end()) {
+    IKTask t;
+    t.type = type;
+    t.name = name;
+    tasks.push_back(t);
+    it = tasks.end() - 1;
+  }
+  it->weight = weight;
+  setTasks(tasks);
+}
+
+void InverseKinematicsSolver::setTaskApplied(IKTaskType type, const std::string& name,
+                                             bool apply) {
+  std::vector<IKTask> tasks = tasks_;
+  for (IKTask& t : tasks)
+    if (t.type == type && t.name == name) t.apply = apply;
+  setTasks(tasks);
+}
+
+void InverseKinematicsSolver::setConstraintWeight(double weight) {
+  if (std::isnan(weight) || weight < 0)
+    throw Error("the constraint weight " + xml::formatNumber(weight) +
+                " must be >= 0, or Infinity to hold the constraints exactly.");
+  const double previous = constraintWeight_;
+  constraintWeight_ = weight;
+  try {
+    rebuild();
+  } catch (...) {
+    constraintWeight_ = previous;
+    throw;
+  }
+}
+
+void InverseKinematicsSolver::setTimeRange(double start, double end) {
+  const std::vector<double>& t = markers_.times;
+  if (std::isnan(start) || std::isnan(end) || start > end)
+    throw Error(where_ + ": the time range " + xml::formatNumber(start) + " " +
+                xml::formatNumber(end) + " is not in order; give the start time first.");
+  const double first = std::max(t.front(), start);
+  const double last = std::min(t.back(), end);
+  if (last < first)
+    throw Error(where_ + ": the time range " + xml::formatNumber(start) + " " +
+                xml::formatNumber(end) + " does not overlap the marker data (" +
+                xml::formatNumber(t.front()) + " to " + xml::formatNumber(t.back()) + " s).");
+  firstRow_ = findNearestRow(t, first);
+  lastRow_ = findNearestRow(t, last);
+}
+
+void InverseKinematicsSolver::setFrame(int row, double prescribedTime) {
+  const std::vector<Vec3d>& positions = markers_.positions[row];
+  for (size_t k = 0; k < problem_->markers.size(); ++k) {
+    const Vec3d& p = positions[problem_->markers[k].fileColumn];
+    observed_[k] = SimTK::Vec3(p[0], p[1], p[2]);
+  }
+  objective_->setFrame(markers_.times[row], prescribedTime, observed_.data());
+}
+
+IKSolution InverseKinematicsSolver::solve(const ProgressCallback& progress, bool logFrames) {
+  IKSolution solution;
+  for (const IKMarkerGoal& g : problem_->markers) solution.markerNames.push_back(g.name);
+  const int nc = model_.getNumCoordinates();
+  const int nm = static_cast<int>(problem_->markers.size());
+  const int nv = objective_->getNumVariables();
+
+  // The model's initial pose (OpenSim's default state, couplers assembled).
+  std::vector<double> q(nc), x(nv), squared(nm);
+  const SimTK::State& s0 = model_.getDefaultState();
+  for (int c = 0; c < nc; ++c) q[c] = s0.getQ()[model_.getCoordinateQIndex(c)];
+  objective_->extractVariables(q.data(), x.data());
+
+  // Simbody's Assembler takes the state's time when it starts, then only
+  // non-negative times (its track() ignores t < 0); only prescribed
+  // coordinates see this.
+  double prescribedTime = markers_.times[firstRow_];
+  const int n = getNumFrames();
+  solution.frames.reserve(n);
+  for (int row = firstRow_; row <= lastRow_; ++row) {
+    const double t = markers_.times[row];
+    if (t >= 0) prescribedTime = t;
+    setFrame(row, prescribedTime);
+    if (objective_->getNumObservedMarkers() == 0)
+      log::warn(where_ + ": no marker in use is observed in frame " + std::to_string(row) +
+                " (t = " + xml::formatNumber(t) + "); only the coordinate tasks and constraints "
+                "set its pose.");
+    IKFrame f;
+    f.row = row;
+    f.time = t;
+    f.report = leastSquares_.solve(*objective_, x.data(), objective_->getLowerBounds().data(),
+                                   objective_->getUpperBounds().data());
+    f.objective = f.report.objective;
+    objective_->expandVariables(x.data(), q.data());
+    f.coordinates = q;
+    f.markerLocations.resize(nm);
+    objective_->calcMarkerErrors(q.data(), squared.data(), f.markerLocations.data());
+    double worstSquared = 0;
+    for (int k = 0; k < nm; ++k) {
+      f.totalSquaredError += squared[k];
+      if (squared[k] > worstSquared) {
+        worstSquared = squared[k];
+        f.worstMarker = k;
+      }
+    }
+    f.rmsError = nm > 0 ? std::sqrt(f.totalSquaredError / nm) : 0.0;
+    f.maxError = std::sqrt(worstSquared);
+    if (logFrames) log::info(formatIKFrameLine(f, solution.markerNames));
+    solution.frames.push_back(std::move(f));
+    const int done = row - firstRow_ + 1;
+    reportProgress(progress, static_cast<double>(done) / n,
+                   "frame " + std::to_string(done) + " of " + std::to_string(n),
+                   "InverseKinematicsTool");
+  }
+  return solution;
+}
+
+double InverseKinematicsSolver::calcObjective(int row, const std::vector<double>& q) {
+  const double t = markers_.times.at(row);
+  setFrame(row, t >= 0 ? t : markers_.times[firstRow_]);
+  return objective_->calcObjectiveAtCoordinates(q.data());
+}
+
+std::vector<double> InverseKinematicsSolver::calcConstraintErrors(int row,
+                                                                  const std::vector<double>& q) {
+  const double t = markers_.times.at(row);
+  setFrame(row, t >= 0 ? t : markers_.times[firstRow_]);
+  return objective_->calcConstraintErrors(q.data());
+}
+
+}  // namespace kinesim
