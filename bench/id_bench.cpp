@@ -27,7 +27,10 @@
 #include "tools/id/id_solver.h"
 #include "tools/id/inverse_dynamics.h"
 
-// Counts heap allocations, to show the frame loop makes none.
+// Counts heap allocations, to show what the frame loop makes. GCC cannot
+// see that the replaced new and delete below pair malloc with free, and
+// warns at every inlined use; the pairing is correct.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 static std::atomic<long> gAllocations{0};
 void* operator new(std::size_t n) {
   ++gAllocations;

@@ -11,7 +11,7 @@ set(KINESIM_TEST_DEFINES
   KINESIM_BINARY_DIR="${CMAKE_BINARY_DIR}")
 
 function(kinesim_add_test_suite name)
-  cmake_parse_arguments(ARG "" "" "GLOBS;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "ENVIRONMENT" "GLOBS;LIBS" ${ARGN})
   file(GLOB sources CONFIGURE_DEPENDS ${ARG_GLOBS})
   if(NOT sources)
     return()
@@ -20,8 +20,12 @@ function(kinesim_add_test_suite name)
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
   target_compile_definitions(${name} PRIVATE ${KINESIM_TEST_DEFINES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main kinesim_warnings)
+  set(props TIMEOUT 600)
+  if(ARG_ENVIRONMENT)
+    list(APPEND props ENVIRONMENT "${ARG_ENVIRONMENT}")
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" PROPERTIES TIMEOUT 600)
+    WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" PROPERTIES ${props})
 endfunction()
 
 kinesim_add_test_suite(core_io_tests
@@ -72,3 +76,30 @@ endif()
 kinesim_add_test_suite(regression_tests
   GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/regression/*_test.cpp"
   LIBS kinesim_tools)
+
+# GUI tests. Widget logic runs with QT_QPA_PLATFORM=offscreen; anything that
+# renders OpenGL runs under xvfb-run with Mesa's software renderer and asserts
+# on the pixels of captured frames (saved as PNG under the build folder).
+if(TARGET kinesim_app)
+  kinesim_add_test_suite(gui_tests
+    GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/gui/*_test.cpp"
+    LIBS kinesim_app Qt6::Test
+    ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+  file(GLOB KINESIM_RENDER_TEST_SOURCES CONFIGURE_DEPENDS
+    "${CMAKE_CURRENT_SOURCE_DIR}/gui_render/*_test.cpp")
+  if(KINESIM_RENDER_TEST_SOURCES)
+    add_executable(render_tests ${KINESIM_RENDER_TEST_SOURCES}
+      "${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp")
+    target_include_directories(render_tests PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+    target_compile_definitions(render_tests PRIVATE ${KINESIM_TEST_DEFINES})
+    target_link_libraries(render_tests PRIVATE kinesim_app Qt6::Test GTest::gtest
+      GTest::gtest_main kinesim_warnings)
+    find_program(XVFB_RUN xvfb-run REQUIRED)
+    # One ctest entry running the whole suite under one X server.
+    add_test(NAME render_tests
+      COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:render_tests>
+      WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+    set_tests_properties(render_tests PROPERTIES TIMEOUT 900
+      ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
+  endif()
+endif()

@@ -1,7 +1,6 @@
 #include "core/muscles/wrap_path.h"
 
 #include <algorithm>
-#include <cstdlib>
 
 namespace kinesim {
 
@@ -72,7 +71,7 @@ bool applyOneWrap(const Model& model, const SimTK::State& s, const GeometryPathD
   const SimTK::Transform& X_GB = model.getMobilizedBody(wo.body).getBodyTransform(s);
   WrapSettings settings;
   settings.method = parseWrapMethod(pw.method);
-  settings.singleWrap = getenv("KS_NOSINGLE") ? false : path.wraps.size() == 1;
+  settings.singleWrap = path.wraps.size() == 1;
   bool found = false;
   int insertAt = -1;
   double minChange = SimTK::Infinity;

@@ -6,8 +6,8 @@
 #include <SimTKcommon.h>
 
 #include "core/error.h"
-#include "core/functions/function_types.h"
 #include "core/io/xml.h"
+#include "core/signal/interpolating_spline.h"
 
 namespace kinesim::signal {
 
@@ -43,7 +43,7 @@ std::vector<double> makeUniformTimes(double first, double last, double step) {
 
 void resampleWithSpline(const double* times, const double* values, int n,
                         const std::vector<double>& newTimes, double* out, int halfOrder) {
-  const FunctionPtr f = makeGCVSpline(halfOrder, n, times, values, 0.0);
+  const FunctionPtr f = fitInterpolatingSpline(halfOrder, n, times, values);
   for (size_t i = 0; i < newTimes.size(); ++i) out[i] = f->calcValue(newTimes[i]);
 }
 

@@ -26,7 +26,8 @@ double limitResampleStep(double first, double last, double step);
 std::vector<double> makeUniformTimes(double first, double last, double step);
 
 // Fits Woltring's GCVSPL spline of the given half order with error variance 0
-// (quintic for 3, the degree OpenSim resamples with) to (times, values) and
+// (quintic for 3, the degree OpenSim resamples with; see
+// interpolating_spline.h) to (times, values) and
 // evaluates it at newTimes into out. Throws kinesim::Error if the fit fails
 // (too few points, times not increasing, non-finite values).
 void resampleWithSpline(const double* times, const double* values, int n,

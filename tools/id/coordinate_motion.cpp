@@ -8,6 +8,7 @@
 #include "core/functions/function_types.h"
 #include "core/io/xml.h"
 #include "core/log.h"
+#include "core/signal/interpolating_spline.h"
 #include "core/signal/resample.h"
 #include "core/signal/table_filter.h"
 
@@ -168,7 +169,8 @@ CoordinateTrajectories prepareCoordinateTrajectories(const Model& model, const T
     if (out.functions[c]) continue;  // a repeated label: the first column wins
     const std::vector<double> values = prepared.getColumn(static_cast<int>(k));
     try {
-      out.functions[c] = makeGCVSpline(kSplineHalfOrder, times, values, 0.0);
+      out.functions[c] = signal::fitInterpolatingSpline(kSplineHalfOrder, prepared.getNumRows(),
+                                                        times.data(), values.data());
     } catch (const Error& e) {
       throw Error(source + ": column '" + prepared.getLabels()[k] + "': " + e.what());
     }

@@ -6,7 +6,8 @@
 //  2. if the table is in degrees: columns of Rotational coordinates to
 //     radians (matched by name, last path element, or the element before
 //     /value or /speed);
-//  3. a quintic GCV spline (error variance 0) through each column whose label
+//  3. a quintic GCV spline (error variance 0; core/signal/
+//     interpolating_spline.h) through each column whose label
 //     is exactly a coordinate name; its first and second derivatives are the
 //     speeds and accelerations. Coordinates without such a column stay at
 //     their default value (with a message);

@@ -8,6 +8,7 @@
 #include "core/io/storage.h"
 #include "core/io/xml.h"
 #include "core/log.h"
+#include "core/signal/interpolating_spline.h"
 
 namespace kinesim {
 
@@ -112,7 +113,7 @@ FunctionPtr makeTimeFunction(const Table& data, int column) {
   const std::vector<double> values = data.getColumn(column);
   if (n == 1) return makeConstant(values[0]);
   if (n <= 3) return makePiecewiseLinearFunction(data.getTimes(), values);
-  return makeGCVSpline(2, data.getTimes(), values, 0.0);
+  return signal::fitInterpolatingSpline(2, n, data.getTimes().data(), values.data());
 }
 
 void checkData(const ExternalLoadsDescription& d, const Table& data,
