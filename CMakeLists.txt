@@ -40,6 +40,44 @@ target_compile_options(kinesim_warnings INTERFACE -Wall -Wextra -Werror -Wno-arr
 set(KINESIM_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 get_filename_component(KINESIM_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" ABSOLUTE)
 
+# ---- Hardening builds (docs/hardening.md) ---------------------------------
+# KINESIM_SANITIZE: everything built with AddressSanitizer and
+# UndefinedBehaviorSanitizer (scripts/sanitize.sh, in build-asan/).
+# KINESIM_FUZZ: the same sanitizers plus libFuzzer's coverage instrumentation,
+# and the fuzz targets of fuzz/ (clang only; scripts/fuzz.sh, in build-fuzz/).
+# Kept before add_subdirectory(core) so that every target gets the flags.
+option(KINESIM_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(KINESIM_FUZZ "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
+if(KINESIM_SANITIZE OR KINESIM_FUZZ)
+  # Undefined behaviour aborts instead of printing and going on, so that a
+  # test or a fuzz run fails on it. -g1: line numbers in the reports.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # Clang links its sanitizer runtime statically into executables only, so
+    # the shared libkinesim_cvode (linked with --no-undefined) could not
+    # resolve it: use the shared runtime, found through an rpath. (GCC uses
+    # a shared libasan by default.)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libclang_rt.asan-x86_64.so
+                    OUTPUT_VARIABLE KINESIM_ASAN_RUNTIME OUTPUT_STRIP_TRAILING_WHITESPACE)
+    get_filename_component(KINESIM_ASAN_RUNTIME_DIR "${KINESIM_ASAN_RUNTIME}" DIRECTORY)
+    add_link_options(-shared-libsan "LINKER:-rpath,${KINESIM_ASAN_RUNTIME_DIR}")
+    # Clang's -fsanitize=function emits type information for function types
+    # that libkinesim_cvode would export, failing its export check.
+    add_compile_options(-fno-sanitize=function)
+  endif()
+endif()
+if(KINESIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "KINESIM_FUZZ needs clang's libFuzzer: configure with "
+                        "CC=clang CXX=clang++ (scripts/fuzz.sh does).")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  add_subdirectory(fuzz)
+endif()
+# ---------------------------------------------------------------------------
+
 add_subdirectory(core)
 add_subdirectory(tools)
 if(KINESIM_BUILD_APP)

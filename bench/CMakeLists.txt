@@ -7,3 +7,13 @@ foreach(src ${KINESIM_BENCH_SOURCES})
   target_link_libraries(${name} PRIVATE kinesim_tools benchmark::benchmark kinesim_warnings)
   target_compile_definitions(${name} PRIVATE KINESIM_SOURCE_DIR="${KINESIM_SOURCE_DIR}" KINESIM_SHARED_DIR="${KINESIM_SHARED_DIR}")
 endforeach()
+
+# The viewer bench draws with the app library (run it under xvfb-run, see
+# its header); without the app it is not built.
+if(TARGET viewer_bench)
+  if(TARGET kinesim_app)
+    target_link_libraries(viewer_bench PRIVATE kinesim_app)
+  else()
+    set_target_properties(viewer_bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  endif()
+endif()

@@ -10,6 +10,9 @@ packages=(
   libopenscenegraph-dev libgl1-mesa-dri libglx-mesa0
   xvfb xauth fonts-dejavu-core
   libgtest-dev libgmock-dev libbenchmark-dev clang-format
+  # Hardening (docs/hardening.md): clang with libFuzzer and its sanitizer
+  # runtimes for scripts/fuzz.sh; llvm for llvm-symbolizer (readable reports).
+  clang libclang-rt-14-dev llvm
 )
 
 missing=()

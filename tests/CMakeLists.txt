@@ -81,6 +81,8 @@ kinesim_add_test_suite(regression_tests
 # renders OpenGL runs under xvfb-run with Mesa's software renderer and asserts
 # on the pixels of captured frames (saved as PNG under the build folder).
 if(TARGET kinesim_app)
+  # Imported targets are scoped to the directory that found them (app/).
+  find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
   kinesim_add_test_suite(gui_tests
     GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/gui/*_test.cpp"
     LIBS kinesim_app Qt6::Test
@@ -102,4 +104,19 @@ if(TARGET kinesim_app)
     set_tests_properties(render_tests PROPERTIES TIMEOUT 900
       ENVIRONMENT "QT_QPA_PLATFORM=xcb;LIBGL_ALWAYS_SOFTWARE=1")
   endif()
+endif()
+
+# Hardening (docs/hardening.md). The bad-input corpus, each file read as the
+# program reads it; and the replay of the fuzz regression corpus (the fuzz
+# targets compiled in), the resource bounds, atomic outputs and determinism
+# of whole kinesim-cmd runs.
+kinesim_add_test_suite(bad_inputs_tests
+  GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs/*_test.cpp"
+  LIBS kinesim_tools)
+kinesim_add_test_suite(hardening_tests
+  GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/hardening/*.cpp" "${KINESIM_SOURCE_DIR}/fuzz/targets/*.cpp"
+  LIBS kinesim_tools)
+if(TARGET hardening_tests)
+  add_dependencies(hardening_tests kinesim-cmd)
+  target_compile_definitions(hardening_tests PRIVATE KINESIM_CMD_PATH="$<TARGET_FILE:kinesim-cmd>")
 endif()

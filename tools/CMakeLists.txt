@@ -16,7 +16,7 @@ target_link_libraries(kinesim_tool_common PUBLIC kinesim_core PRIVATE kinesim_wa
 
 kinesim_tool_library(kinesim_tool_ik ik)
 kinesim_tool_library(kinesim_tool_id id)
-kinesim_tool_library(kinesim_tool_forward forward)
+kinesim_tool_library(kinesim_tool_forward forward kinesim_cvode)
 
 add_library(kinesim_tools INTERFACE)
 target_link_libraries(kinesim_tools INTERFACE kinesim_tool_common)

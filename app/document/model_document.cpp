@@ -32,6 +32,9 @@ bool ModelDocument::openModel(const QString& path, QString* error) {
   markers_.reset();
   motionName_.clear();
   time_ = 0;
+  bodyVisible_.assign(model_->getNumBodies(), true);
+  markerVisible_.assign(model_->getNumMarkers(), true);
+  muscleVisible_.assign(model_->getNumMuscles(), true);
   log::info("Loaded model " + model_->getName() + " from " + path.toStdString());
   emit modelChanged();
   emit motionChanged();
@@ -43,18 +46,43 @@ void ModelDocument::closeModel() {
   model_.reset();
   motion_.reset();
   markers_.reset();
+  motionName_.clear();
   modelPath_.clear();
   activations_.clear();
+  bodyVisible_.clear();
+  markerVisible_.clear();
+  muscleVisible_.clear();
+  time_ = 0;
   emit modelChanged();
   emit motionChanged();
 }
 
 bool ModelDocument::setCoordinateValue(int coordinate, double value) {
-  if (!model_) return false;
-  if (!kinesim::setCoordinateValue(*model_, state_, coordinate, value)) return false;
+  if (!isCoordinateEditable(coordinate)) return false;
+  // The lock that counts is the state's (the user may lock or unlock any
+  // coordinate), while core's setCoordinateValue checks the lock written in
+  // the model file; so this does its steps itself: clamp, set, couplers.
+  const CoordinateDescription& cd = model_->getDescription().coordinates[coordinate];
+  if (cd.clamped) value = std::clamp(value, cd.rangeMin, cd.rangeMax);
+  setCoordinateValueRaw(*model_, state_, coordinate, value);
+  enforceCouplers(*model_, state_);
   model_->getSystem().realize(state_, SimTK::Stage::Position);
   emit stateChanged();
   return true;
+}
+
+bool ModelDocument::isCoordinateEditable(int coordinate) const {
+  if (!model_ || coordinate < 0 || coordinate >= model_->getNumCoordinates()) return false;
+  const ModelDescription& d = model_->getDescription();
+  const CoordinateDescription& cd = d.coordinates[coordinate];
+  return !isCoordinateLocked(coordinate) && !d.isDependent(coordinate) &&
+         !(cd.prescribed && cd.prescribedFunction);
+}
+
+void ModelDocument::resetPose() {
+  if (!model_) return;
+  state_ = model_->getDefaultState();
+  emit stateChanged();
 }
 
 double ModelDocument::getCoordinateValue(int coordinate) const {
@@ -91,7 +119,7 @@ void ModelDocument::setMuscleActivation(int muscle, double activation) {
 bool ModelDocument::loadMotion(const QString& path, QString* error) {
   try {
     Table t = readStorage(path.toStdString());
-    return setMotion(t, path);
+    return setMotion(t, path, error);
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
     log::error(e.what());
@@ -99,12 +127,20 @@ bool ModelDocument::loadMotion(const QString& path, QString* error) {
   }
 }
 
-bool ModelDocument::setMotion(const Table& motion, const QString& name) {
-  if (!model_) return false;
+bool ModelDocument::setMotion(const Table& motion, const QString& name, QString* error) {
+  if (!model_) {
+    const std::string message = name.toStdString() + ": open a model before loading a motion.";
+    if (error) *error = QString::fromStdString(message);
+    log::error(message);
+    return false;
+  }
   const MotionColumns cols = findMotionColumns(*model_, motion);
   if (cols.getNumMatched() == 0) {
-    log::error(name.toStdString() + ": no column matches a coordinate of the model '" +
-               model_->getName() + "'.");
+    const std::string message = name.toStdString() +
+                                ": no column matches a coordinate of the model '" +
+                                model_->getName() + "'.";
+    if (error) *error = QString::fromStdString(message);
+    log::error(message);
     return false;
   }
   motion_ = std::make_unique<Table>(motion);
@@ -169,6 +205,26 @@ std::vector<SimTK::Vec3> ModelDocument::getExperimentalMarkers() const {
   if (row > 0 && std::fabs(times[row - 1] - time_) <= std::fabs(times[row] - time_)) --row;
   for (const Vec3d& p : markers_->positions[row]) out.emplace_back(p[0], p[1], p[2]);
   return out;
+}
+
+const std::vector<bool>* ModelDocument::findVisibility(const QString& kind) const {
+  if (kind == QLatin1String("body")) return &bodyVisible_;
+  if (kind == QLatin1String("marker")) return &markerVisible_;
+  if (kind == QLatin1String("muscle")) return &muscleVisible_;
+  return nullptr;
+}
+
+void ModelDocument::setItemVisible(const QString& kind, int index, bool visible) {
+  auto* flags = const_cast<std::vector<bool>*>(findVisibility(kind));
+  if (!flags || index < 0 || index >= static_cast<int>(flags->size())) return;
+  if ((*flags)[index] == visible) return;
+  (*flags)[index] = visible;
+  emit visibilityChanged(kind, index, visible);
+}
+
+bool ModelDocument::isItemVisible(const QString& kind, int index) const {
+  const std::vector<bool>* flags = findVisibility(kind);
+  return flags && index >= 0 && index < static_cast<int>(flags->size()) && (*flags)[index];
 }
 
 }  // namespace kinesim

@@ -36,6 +36,11 @@ class ModelDocument : public QObject {
   // A coordinate moved by the user: locked ones stay, clamped ones stay in
   // range, coupled ones follow. Returns false if it could not move.
   bool setCoordinateValue(int coordinate, double value);
+  // Whether the user may move it now: not locked in the current state, not
+  // dependent on a coupler, not prescribed.
+  bool isCoordinateEditable(int coordinate) const;
+  // Back to the model's default pose (defaults, its own locks, couplers).
+  void resetPose();
   double getCoordinateValue(int coordinate) const;
   // Locking from the GUI holds the coordinate at its current value.
   void setCoordinateLocked(int coordinate, bool locked);
@@ -46,7 +51,9 @@ class ModelDocument : public QObject {
 
   // Motions and experimental markers, played on the current model.
   bool loadMotion(const QString& path, QString* error);
-  bool setMotion(const Table& motion, const QString& name);  // e.g. a tool's result
+  // E.g. a tool's result. Fails (and says why in `error`) without a model or
+  // when no column matches a coordinate.
+  bool setMotion(const Table& motion, const QString& name, QString* error = nullptr);
   bool loadMarkers(const QString& path, QString* error);
   void clearMotion();
   bool hasMotion() const { return motion_ != nullptr; }
@@ -63,11 +70,19 @@ class ModelDocument : public QObject {
   // missing), or empty without marker data.
   std::vector<SimTK::Vec3> getExperimentalMarkers() const;
 
+  // What the user chose to show, per item of a kind ("body", "marker",
+  // "muscle": the kinds of ModelView::picked), by index in the model's
+  // description (bodies include ground at 0). Everything is visible when a
+  // model opens; the view reads this and follows visibilityChanged.
+  void setItemVisible(const QString& kind, int index, bool visible);
+  bool isItemVisible(const QString& kind, int index) const;
+
  signals:
-  void modelChanged();        // opened, closed or rebuilt
-  void stateChanged();        // pose or activations changed
-  void motionChanged();       // a motion or marker file loaded or cleared
+  void modelChanged();   // opened, closed or rebuilt
+  void stateChanged();   // pose or activations changed
+  void motionChanged();  // a motion or marker file loaded or cleared
   void timeChanged(double t);
+  void visibilityChanged(const QString& kind, int index, bool visible);
 
  private:
   std::unique_ptr<Model> model_;
@@ -79,6 +94,9 @@ class ModelDocument : public QObject {
   QString motionName_;
   std::unique_ptr<MarkerData> markers_;
   double time_ = 0;
+  std::vector<bool> bodyVisible_, markerVisible_, muscleVisible_;
+
+  const std::vector<bool>* findVisibility(const QString& kind) const;
 };
 
 }  // namespace kinesim

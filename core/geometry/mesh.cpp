@@ -2,7 +2,10 @@
 
 #include <cctype>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 
 #include "core/error.h"
 #include "core/geometry/simbody_loaders.h"
@@ -57,6 +60,32 @@ void checkMesh(const std::string& path, const SimTK::PolygonalMesh& mesh) {
   }
 }
 
+// A binary STL is an 80-byte header, a facet count and 50 bytes per facet;
+// anything else must be an ascii STL, which starts with "solid".
+void checkStlStart(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  char head[84] = {};
+  in.read(head, sizeof(head));
+  const size_t got = static_cast<size_t>(in.gcount());
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(path, ec);
+  std::string binary = "a binary STL (84 bytes, then 50 per facet)";
+  if (got == sizeof(head)) {
+    uint32_t facets = 0;
+    std::memcpy(&facets, head + 80, 4);  // little-endian, as the format is
+    if (84 + 50ull * facets == size) return;
+    binary = "a binary STL (its header announces " + std::to_string(facets) + " facets, " +
+             std::to_string(84 + 50ull * facets) + " bytes; the file has " + std::to_string(size) +
+             ")";
+  }
+  size_t i = 0;
+  while (i < got && std::isspace(static_cast<unsigned char>(head[i]))) ++i;
+  if (i == got) return;  // blank: reported as an empty file
+  if (got - i >= 5 && std::memcmp(head + i, "solid", 5) == 0) return;
+  throw Error(path + ": is neither an ascii STL (starting with 'solid') nor " + binary +
+              "; the file is damaged or not an STL mesh.");
+}
+
 }  // namespace
 
 SimTK::PolygonalMesh loadMesh(const std::string& path) {
@@ -69,7 +98,19 @@ SimTK::PolygonalMesh loadMesh(const std::string& path) {
   }
   std::error_code ec;
   if (!fs::exists(path, ec)) throw Error(path + ": the mesh file does not exist.");
-  const std::string text = readTextFile(path);
+  // What each format must look like is checked on the first bytes, so a
+  // wrong file of any size is refused before it is read. A .vtp's appended
+  // raw data and a binary STL are binary.
+  FileExpectation expect;
+  expect.kind = "a " + ext + " mesh";
+  if (ext == ".vtp") {
+    expect.binaryAllowed = true;
+    expect.startsWith = "<";
+  } else if (ext == ".stl") {
+    expect.binaryAllowed = true;
+    checkStlStart(path);
+  }
+  const std::string text = readTextFile(path, expect);
   if (text.find_first_not_of(" \t\r\n") == std::string::npos) {
     throw Error(path + ": the file is empty; expected a " + ext + " mesh.");
   }

@@ -544,7 +544,14 @@ Table parseStorage(const std::string& text, const std::string& pathForMessages) 
   return StorageParser(view, pathForMessages).parse();
 }
 
-Table readStorage(const std::string& path) { return parseStorage(readTextFile(path), path); }
+Table readStorage(const std::string& path) {
+  // Checked before the whole file is read: text, with its header ending in
+  // the first MiB (a wrong file of any size is refused at once).
+  FileExpectation expect;
+  expect.kind = "a .sto/.mot storage file";
+  expect.withinFirstMiB = "endheader";
+  return parseStorage(readTextFile(path, expect), path);
+}
 
 std::string formatStorage(const Table& table, const StorageWriteOptions& options) {
   const int p = options.precision;

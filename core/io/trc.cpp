@@ -452,7 +452,14 @@ MarkerData parseTrc(const std::string& text, const std::string& pathForMessages)
   return TrcParser(view, pathForMessages).parse();
 }
 
-MarkerData readTrc(const std::string& path) { return parseTrc(readTextFile(path), path); }
+MarkerData readTrc(const std::string& path) {
+  // The first line is checked before the file is read: a wrong file of any
+  // size is refused at once.
+  FileExpectation expect;
+  expect.kind = "a .trc marker file";
+  expect.startsWith = "PathFileType";
+  return parseTrc(readTextFile(path, expect), path);
+}
 
 void writeTrc(const std::string& path, const MarkerData& data, const std::string& units) {
   LengthUnit unit{};

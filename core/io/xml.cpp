@@ -43,8 +43,12 @@ Document parseInto(Document d, const std::string& text) {
 
 Document loadDocument(const std::string& path) {
   // readTextFile tells a folder from a file: an ifstream opens a folder
-  // without complaint and then reads nothing ("the file is empty").
-  return parseDocument(readTextFile(path), path);
+  // without complaint and then reads nothing ("the file is empty"). It also
+  // refuses, before reading all of it, a file that cannot be XML.
+  FileExpectation expect;
+  expect.kind = "an XML document";
+  expect.startsWith = "<";
+  return parseDocument(readTextFile(path, expect), path);
 }
 
 Document parseDocument(const std::string& text, const std::string& pathForMessages) {

@@ -54,10 +54,22 @@ FastKinematics::FastKinematics(const ModelDescription& model) {
   numCoordinates_ = static_cast<int>(model.coordinates.size());
   bodyTransforms_.assign(model.bodies.size(), SimTK::Transform());
   bodyCoordinates_.assign(model.bodies.size(), {});
+  bodyJoint_.assign(model.bodies.size(), -1);
   angular_.assign(numCoordinates_, SimTK::Vec3(0));
   linear_.assign(numCoordinates_, SimTK::Vec3(0));
+  coordinateJoint_.assign(numCoordinates_, -1);
+  coordinateSlot_.assign(numCoordinates_, -1);
+  qWork_.assign(numCoordinates_, 0.0);
   for (const JointTreeEntry& e : calcJointTree(model))
     addJoint(model, e.joint, e.reversed, e.inboardBody, e.outboardBody);
+  const size_t nj = joints_.size();
+  jointInboard_.assign(nj * nj, 0);
+  for (size_t b = 0; b < nj; ++b)
+    for (int a = joints_[b].parentJoint; a >= 0; a = joints_[a].parentJoint)
+      jointInboard_[a * nj + b] = 1;
+  jointOrigins_.assign(nj, SimTK::Vec3(0));
+  jointAngular2_.assign(nj, {});
+  jointLinear2_.assign(nj, {});
 }
 
 void FastKinematics::addJoint(const ModelDescription& model, int jointIndex, bool reversed,
@@ -67,6 +79,13 @@ void FastKinematics::addJoint(const ModelDescription& model, int jointIndex, boo
   joint.inboardBody = inboard;
   joint.outboardBody = outboard;
   joint.reversed = reversed;
+  joint.parentJoint = bodyJoint_[inboard];
+  const int index = static_cast<int>(joints_.size());
+  bodyJoint_[outboard] = index;
+  for (size_t k = 0; k < j.coordinates.size(); ++k) {
+    coordinateJoint_[j.coordinates[k]] = index;
+    coordinateSlot_[j.coordinates[k]] = static_cast<int>(k);
+  }
   // As the Simbody builder does: a reversed joint has its child frame on the
   // inboard body.
   const FrameRef& inFrame = reversed ? j.childFrame : j.parentFrame;
@@ -127,89 +146,154 @@ void FastKinematics::addJoint(const ModelDescription& model, int jointIndex, boo
   joints_.push_back(std::move(joint));
 }
 
-void FastKinematics::calcJointTransform(const Joint& joint, const double* q, bool withDerivatives,
-                                        SimTK::Transform& X_FM, SimTK::Vec3* w,
-                                        SimTK::Vec3* v) const {
+void FastKinematics::calcJointTransform(const Joint& joint, const double* q, int order,
+                                        SimTK::Transform& X_FM, JointRates& jr) const {
   const int n = static_cast<int>(joint.coordinates.size());
-  if (withDerivatives)
-    for (int k = 0; k < n; ++k) w[k] = v[k] = SimTK::Vec3(0);
+  if (order >= 1)
+    for (int k = 0; k < n; ++k) jr.w[k] = jr.v[k] = SimTK::Vec3(0);
+  if (order >= 2)
+    for (int k = 0; k < 6 * n; ++k) jr.dw[k] = jr.dv[k] = SimTK::Vec3(0);
   SimTK::Rotation R;  // identity
   SimTK::Vec3 p(0);
   double args[6];
+  double ds[6];       // ∂s/∂q per slot
+  double dds[36];     // ∂²s/∂q∂q per slot pair
   for (int i = 0; i < 6; ++i) {
     const Axis& a = joint.axes[i];
     if (!a.used) continue;
     double s;
+    if (order >= 1) std::fill(ds, ds + n, 0.0);
+    if (order >= 2) std::fill(dds, dds + 6 * n, 0.0);
     if (a.linear) {
       s = a.offset + (a.linearCoordinate >= 0 ? a.slope * q[a.linearCoordinate] : 0.0);
+      if (order >= 1 && a.linearSlot >= 0) ds[a.linearSlot] = a.slope;
     } else {
       const int na = static_cast<int>(a.arguments.size());
       for (int k = 0; k < na; ++k) args[k] = q[a.arguments[k]];
       s = a.function->calcValue(args);
+      for (int k = 0; order >= 1 && k < na; ++k) {
+        ds[a.argumentSlots[k]] += a.function->calcPartialDerivative(&k, 1, args);
+        for (int l = 0; order >= 2 && l < na; ++l) {
+          const int kl[2] = {k, l};
+          dds[6 * a.argumentSlots[k] + a.argumentSlots[l]] +=
+              a.function->calcPartialDerivative(kl, 2, args);
+        }
+      }
     }
     if (i < 3) {
-      // ω in F gains ṡ times the axis as carried by the earlier rotations.
-      if (withDerivatives) {
-        const SimTK::Vec3 carried = R * a.direction;
-        if (a.linear) {
-          if (a.linearSlot >= 0) w[a.linearSlot] += a.slope * carried;
-        } else {
-          for (int k = 0; k < static_cast<int>(a.arguments.size()); ++k)
-            w[a.argumentSlots[k]] += a.function->calcPartialDerivative(&k, 1, args) * carried;
+      // ω in F gains ṡ times the axis as carried by the earlier rotations;
+      // that carried axis turns with the earlier axes' rates (w so far).
+      const SimTK::Vec3 carried = R * a.direction;
+      if (order >= 2) {
+        for (int k = 0; k < n; ++k) {
+          for (int l = 0; l < n; ++l) {
+            SimTK::Vec3& d = jr.dw[6 * k + l];
+            if (ds[k] != 0) d += ds[k] * SimTK::cross(jr.w[l], carried);
+            if (dds[6 * k + l] != 0) d += dds[6 * k + l] * carried;
+          }
         }
       }
+      if (order >= 1)
+        for (int k = 0; k < n; ++k)
+          if (ds[k] != 0) jr.w[k] += ds[k] * carried;
       if (s != 0) R = R * SimTK::Rotation(s, a.direction);
     } else {
-      p += s * a.direction;
-      if (withDerivatives) {
-        if (a.linear) {
-          if (a.linearSlot >= 0) v[a.linearSlot] += a.slope * SimTK::Vec3(a.direction);
-        } else {
-          for (int k = 0; k < static_cast<int>(a.arguments.size()); ++k)
-            v[a.argumentSlots[k]] +=
-                a.function->calcPartialDerivative(&k, 1, args) * SimTK::Vec3(a.direction);
-        }
-      }
+      // Translations are along fixed axes of F.
+      const SimTK::Vec3 axis(a.direction);
+      p += s * axis;
+      if (order >= 1)
+        for (int k = 0; k < n; ++k)
+          if (ds[k] != 0) jr.v[k] += ds[k] * axis;
+      if (order >= 2)
+        for (int k = 0; k < 6 * n; ++k)
+          if (dds[k] != 0) jr.dv[k] += dds[k] * axis;
     }
   }
   X_FM = SimTK::Transform(R, p);
 }
 
-void FastKinematics::calcPose(const double* q, bool withDerivatives) {
-  bodyTransforms_[0] = SimTK::Transform();
-  SimTK::Vec3 w[6], v[6];
-  for (const Joint& joint : joints_) {
-    SimTK::Transform X_FM;
-    calcJointTransform(joint, q, withDerivatives, X_FM, w, v);
-    const int n = static_cast<int>(joint.coordinates.size());
-    if (joint.reversed) {
-      // The mobilizer runs from the joint's child to its parent: X = X_FM⁻¹.
-      // Its rates follow from d(Rᵀ) = -[Rᵀω]× Rᵀ and d(-Rᵀp) = Rᵀ(ω×p - v).
-      const SimTK::Rotation Rt = ~X_FM.R();
-      if (withDerivatives) {
-        for (int k = 0; k < n; ++k) {
-          const SimTK::Vec3 wk = w[k];
-          w[k] = -(Rt * wk);
-          v[k] = Rt * (SimTK::cross(wk, X_FM.p()) - v[k]);
-        }
-      }
-      // (A copy first: assigning ~X_FM to X_FM reads what it overwrites.)
-      const SimTK::Transform inverse(~X_FM);
-      X_FM = inverse;
+void FastKinematics::calcMobilizerTransform(const Joint& joint, const double* q, int order,
+                                            SimTK::Transform& X, JointRates& jr) {
+  if (!joint.reversed) {
+    calcJointTransform(joint, q, order, X, jr);
+    return;
+  }
+  // The mobilizer runs from the joint's child to its parent: X = X_FM⁻¹. Its
+  // rates follow from d(Rᵀ) = -[Rᵀω]× Rᵀ and d(-Rᵀp) = Rᵀ(ω×p - v).
+  const int n = static_cast<int>(joint.coordinates.size());
+  SimTK::Transform X_FM;
+  calcJointTransform(joint, q, order >= 1 ? 1 : 0, X_FM, jr);
+  const SimTK::Rotation Rt = ~X_FM.R();
+  for (int k = 0; order >= 1 && k < n; ++k) {
+    const SimTK::Vec3 wk = jr.w[k];
+    jr.w[k] = -(Rt * wk);
+    jr.v[k] = Rt * (SimTK::cross(wk, X_FM.p()) - jr.v[k]);
+  }
+  X = SimTK::Transform(~X_FM);
+  if (order < 2) return;
+  // Second derivatives of the inverse by central differences of its rates
+  // (reversed joints are rare; accurate to ~1e-9, ample for a Hessian).
+  const double h = 1e-5;
+  std::copy(q, q + numCoordinates_, qWork_.begin());
+  JointRates plus, minus;
+  SimTK::Transform unused;
+  for (int l = 0; l < n; ++l) {
+    const int c = joint.coordinates[l];
+    qWork_[c] = q[c] + h;
+    calcMobilizerTransform(joint, qWork_.data(), 1, unused, plus);
+    qWork_[c] = q[c] - h;
+    calcMobilizerTransform(joint, qWork_.data(), 1, unused, minus);
+    qWork_[c] = q[c];
+    for (int k = 0; k < n; ++k) {
+      jr.dw[6 * k + l] = (plus.w[k] - minus.w[k]) / (2 * h);
+      jr.dv[6 * k + l] = (plus.v[k] - minus.v[k]) / (2 * h);
     }
+  }
+}
+
+void FastKinematics::calcPose(const double* q, int order) {
+  bodyTransforms_[0] = SimTK::Transform();
+  JointRates jr;
+  for (size_t j = 0; j < joints_.size(); ++j) {
+    const Joint& joint = joints_[j];
+    SimTK::Transform X_FM;
+    calcMobilizerTransform(joint, q, order, X_FM, jr);
+    const int n = static_cast<int>(joint.coordinates.size());
     const SimTK::Transform X_GF = bodyTransforms_[joint.inboardBody] * joint.X_inF;
     const SimTK::Transform X_GM = X_GF * X_FM;
     bodyTransforms_[joint.outboardBody] = X_GM * joint.X_Mout;
-    if (!withDerivatives) continue;
+    jointOrigins_[j] = X_GM.p();
+    if (order < 1) continue;
+    const SimTK::Rotation& R_GF = X_GF.R();
     for (int k = 0; k < n; ++k) {
       const int c = joint.coordinates[k];
-      const SimTK::Vec3 wG = X_GF.R() * w[k];
+      const SimTK::Vec3 wG = R_GF * jr.w[k];
       // v is the rate of M's origin; referred to ground's origin it becomes
       // v0 = v - ω × o_M, so that ∂x/∂q = v0 + ω × x for any point x.
       angular_[c] = wG;
-      linear_[c] = X_GF.R() * v[k] - SimTK::cross(wG, X_GM.p());
+      linear_[c] = R_GF * jr.v[k] - SimTK::cross(wG, X_GM.p());
+    }
+    if (order < 2) continue;
+    for (int k = 0; k < 6 * n; ++k) {
+      if (k % 6 >= n) continue;
+      jointAngular2_[j][k] = R_GF * jr.dw[k];
+      jointLinear2_[j][k] = R_GF * jr.dv[k];
     }
   }
+}
+
+SimTK::Vec3 FastKinematics::calcStationSecondDerivative(int c, int d,
+                                                        const SimTK::Vec3& x) const {
+  const int jc = coordinateJoint_[c], jd = coordinateJoint_[d];
+  if (jc == jd) {
+    const SimTK::Vec3 r = x - jointOrigins_[jc];
+    return SimTK::cross(getJointAngularSecondDerivative(c, d), r) +
+           SimTK::cross(angular_[c], SimTK::cross(angular_[d], r)) +
+           getJointLinearSecondDerivative(c, d);
+  }
+  if (isJointInboardOf(jc, jd)) return SimTK::cross(angular_[c], calcStationDerivative(d, x));
+  if (isJointInboardOf(jd, jc)) return SimTK::cross(angular_[d], calcStationDerivative(c, x));
+  return SimTK::Vec3(0);
 }
 
 void FastKinematics::calcStationJacobian(int body, const SimTK::Vec3& stationInBody,

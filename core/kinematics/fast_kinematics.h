@@ -35,17 +35,19 @@ class FastKinematics {
   int getNumCoordinates() const { return numCoordinates_; }
 
   // Poses the model at q (getNumCoordinates() values, model coordinate order).
-  // With derivatives, also computes for every coordinate c the motion it
-  // gives its joint's outboard side: ∂x/∂q_c = v0_c + w_c × x for any point x
-  // (in ground) fixed on a body the coordinate moves.
-  void calcPose(const double* q, bool withDerivatives);
+  // With derivatives (order >= 1), also computes for every coordinate c the
+  // motion it gives its joint's outboard side: ∂x/∂q_c = v0_c + w_c × x for
+  // any point x (in ground) fixed on a body the coordinate moves. Order 2 adds
+  // what second derivatives need (see calcStationSecondDerivative).
+  void calcPose(const double* q, int derivativeOrder);
+  void calcPose(const double* q, bool withDerivatives) { calcPose(q, withDerivatives ? 1 : 0); }
 
   const SimTK::Transform& getBodyTransform(int body) const { return bodyTransforms_[body]; }
   SimTK::Vec3 findStationLocation(int body, const SimTK::Vec3& stationInBody) const {
     return bodyTransforms_[body] * stationInBody;
   }
 
-  // Valid after calcPose(q, true).
+  // Valid after calcPose(q, 1 or 2).
   const SimTK::Vec3& getAngularDerivative(int coordinate) const { return angular_[coordinate]; }
   const SimTK::Vec3& getLinearDerivative(int coordinate) const { return linear_[coordinate]; }
   // ∂x/∂q_c for a point x in ground fixed on `body`; zero unless the
@@ -60,8 +62,41 @@ class FastKinematics {
   }
   // Writes the 3 x getNumCoordinates() matrix ∂x/∂q (column-major: column c
   // at dxdq[3c]) for the station; columns of coordinates that do not move the
-  // body are zero. Valid after calcPose(q, true).
+  // body are zero. Valid after calcPose(q, 1 or 2).
   void calcStationJacobian(int body, const SimTK::Vec3& stationInBody, double* dxdq) const;
+
+  // Second derivatives (valid after calcPose(q, 2)). For a point x in ground
+  // fixed on a body both coordinates move:
+  // - c's joint strictly inboard of d's: ∂²x/∂q_c∂q_d = w_c × ∂x/∂q_d (q_c
+  //   carries d's joint rigidly);
+  // - both of one joint J, r = x − o_J (o_J its M frame's origin):
+  //   ∂²x/∂q_c∂q_d = A_cd × r + w_c × (w_d × r) + P_cd, with A_cd = ∂w_c/∂q_d
+  //   and P_cd the rate of change of M's origin velocity (joint-local, from
+  //   the axis functions' first and second derivatives);
+  // - otherwise 0.
+  SimTK::Vec3 calcStationSecondDerivative(int c, int d, const SimTK::Vec3& pointInGround) const;
+
+  // The joint tree, for callers that aggregate over it (IK's Hessian).
+  int getNumJoints() const { return static_cast<int>(joints_.size()); }
+  int getJointParent(int joint) const { return joints_[joint].parentJoint; }  // -1: on ground
+  int getJointOutboardBody(int joint) const { return joints_[joint].outboardBody; }
+  const std::vector<int>& getJointCoordinates(int joint) const {
+    return joints_[joint].coordinates;
+  }
+  int getBodyJoint(int body) const { return bodyJoint_[body]; }  // -1 for ground
+  int getCoordinateJoint(int coordinate) const { return coordinateJoint_[coordinate]; }
+  int getCoordinateSlot(int coordinate) const { return coordinateSlot_[coordinate]; }
+  // o_J: the origin of the joint's M frame in ground (after calcPose).
+  const SimTK::Vec3& getJointOrigin(int joint) const { return jointOrigins_[joint]; }
+  // A_cd and P_cd above for two coordinates of one joint (in ground).
+  const SimTK::Vec3& getJointAngularSecondDerivative(int c, int d) const {
+    return jointAngular2_[coordinateJoint_[c]][6 * coordinateSlot_[c] + coordinateSlot_[d]];
+  }
+  const SimTK::Vec3& getJointLinearSecondDerivative(int c, int d) const {
+    return jointLinear2_[coordinateJoint_[c]][6 * coordinateSlot_[c] + coordinateSlot_[d]];
+  }
+  // True if joint a lies between joint b and ground (a != b).
+  bool isJointInboardOf(int a, int b) const { return jointInboard_[a * joints_.size() + b]; }
 
  private:
   // One axis of a spatial transform: s = slope * q + offset for a linear
@@ -80,6 +115,7 @@ class FastKinematics {
     std::vector<int> argumentSlots;   // the same as joint-local slots
   };
   struct Joint {
+    int parentJoint = -1;
     int inboardBody = 0;
     int outboardBody = 0;
     bool reversed = false;
@@ -89,12 +125,23 @@ class FastKinematics {
     std::vector<int> coordinates;  // model indices, mobilizer order (slots)
   };
 
+  // Per-slot rates of a joint in its F frame: angular velocity columns w,
+  // M-origin velocity columns v, and (order 2) their derivatives
+  // dw[6k+l] = ∂w_k/∂q_l, dv[6k+l] = ∂v_k/∂q_l.
+  struct JointRates {
+    SimTK::Vec3 w[6], v[6];
+    SimTK::Vec3 dw[36], dv[36];
+  };
+
   void addJoint(const ModelDescription& model, int jointIndex, bool reversed, int inboard,
                 int outboard);
-  // X_FM(q) of the joint as defined (not reversed) and, if asked, the
-  // angular and linear velocity columns (in F, at M's origin) per slot.
-  void calcJointTransform(const Joint& joint, const double* q, bool withDerivatives,
-                          SimTK::Transform& X_FM, SimTK::Vec3* w, SimTK::Vec3* v) const;
+  // X_FM(q) of the joint as defined (not reversed) and its rates up to the
+  // given order.
+  void calcJointTransform(const Joint& joint, const double* q, int order, SimTK::Transform& X_FM,
+                          JointRates& rates) const;
+  // The mobilizer's transform (inverted for a reversed joint) and rates.
+  void calcMobilizerTransform(const Joint& joint, const double* q, int order,
+                              SimTK::Transform& X, JointRates& rates);
 
   int numCoordinates_ = 0;
   std::vector<Joint> joints_;  // tree order
@@ -102,6 +149,14 @@ class FastKinematics {
   std::vector<std::vector<int>> bodyCoordinates_;
   std::vector<SimTK::Vec3> angular_;
   std::vector<SimTK::Vec3> linear_;
+  std::vector<int> bodyJoint_;
+  std::vector<int> coordinateJoint_;
+  std::vector<int> coordinateSlot_;
+  std::vector<char> jointInboard_;  // joints x joints
+  std::vector<SimTK::Vec3> jointOrigins_;
+  std::vector<std::array<SimTK::Vec3, 36>> jointAngular2_;
+  std::vector<std::array<SimTK::Vec3, 36>> jointLinear2_;
+  std::vector<double> qWork_;  // finite differences of reversed joints
 };
 
 }  // namespace kinesim

@@ -169,9 +169,12 @@ void readBodies(Context& c, const Element* m) {
     BodyDescription b;
     b.name = name;
     b.xmlLine = e->GetLineNum();
+    // Absence is told from a NaN in the file, which must not be reported as
+    // a missing mass.
+    if (xml::getText(xml::findChild(e, "mass")).empty())
+      xml::fail(c.d, e, "has no <mass>; give the body's mass in kg.");
     b.mass = xml::readDouble(c.d, e, "mass", SimTK::NaN);
-    if (std::isnan(b.mass)) xml::fail(c.d, e, "has no <mass>; give the body's mass in kg.");
-    if (b.mass < 0 || !std::isfinite(b.mass))
+    if (!(b.mass >= 0) || !std::isfinite(b.mass))
       xml::fail(c.d, xml::findChild(e, "mass"), "must be a finite number >= 0 (kg).");
     const auto com = xml::readVec3(c.d, e, "mass_center", {0, 0, 0});
     b.massCenter = SimTK::Vec3(com[0], com[1], com[2]);
@@ -383,7 +386,11 @@ std::string resolveComponentPath(const std::string& ownerPath, const std::string
 }
 
 ModelDescription readOsim(const std::string& path, const OsimReadOptions& options) {
-  return parseOsim(readTextFile(path), path, options);
+  // A file that cannot be XML is refused before it is read whole.
+  FileExpectation expect;
+  expect.kind = "an OpenSim model (.osim)";
+  expect.startsWith = "<";
+  return parseOsim(readTextFile(path, expect), path, options);
 }
 
 }  // namespace kinesim

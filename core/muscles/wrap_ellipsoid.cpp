@@ -255,7 +255,15 @@ void sampleSurfacePath(const Vec3& r1, const Vec3& r2, const Vec3& m, const Vec3
     out.length = chord * factor;
     return;
   }
-  const int numSegments = std::min(static_cast<int>(chord / kSurfaceStep), kMaxSurfaceSegments);
+  // OpenSim gives up when the count of pieces is not positive, which happens
+  // only for a NaN chord (degenerate tangent points): no surface points, so
+  // the path takes it as no wrap.
+  const double steps = chord / kSurfaceStep;
+  if (!(steps >= 1.0)) {
+    out.length = chord;
+    return;
+  }
+  const int numSegments = std::min(static_cast<int>(steps), kMaxSurfaceSegments);
 
   // Rays from a0, where the plane crosses the coordinate axis it is most
   // normal to, turned from r1 towards r2 in the plane.

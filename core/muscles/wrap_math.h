@@ -57,7 +57,7 @@ bool intersectSegmentPlane(const SimTK::Vec3& a, const SimTK::Vec3& b, const Sim
 
 // acos clamped to [-1, 1]: OpenSim takes acos of dot products of unit
 // vectors that can round to just above 1 and would return NaN there; the
-// clamp changes nothing else.
-inline double acosClamped(double c) { return std::acos(std::max(-1.0, std::min(1.0, c))); }
+// clamp changes nothing else (a NaN argument stays NaN).
+inline double acosClamped(double c) { return std::acos(c > 1.0 ? 1.0 : (c < -1.0 ? -1.0 : c)); }
 
 }  // namespace kinesim::wrap

@@ -9,15 +9,15 @@ namespace kinesim {
 
 WrapQuadrant parseWrapQuadrant(const std::string& q) {
   if (q.empty() || q == "all" || q == "ALL" || q == "All" || q == "Unassigned") return {0, 0};
-  const bool negative = q[0] == '-';
-  const std::string rest = (q[0] == '-' || q[0] == '+') ? q.substr(1) : q;
-  if (rest.size() == 1) {
-    const char c = rest[0];
+  // "x", "+x", "X", "+X", "-x", "-X" and the same for y and z.
+  const bool signed_ = q[0] == '-' || q[0] == '+';
+  if (q.size() == (signed_ ? 2u : 1u)) {
+    const char c = q.back();
     const int axis = (c == 'x' || c == 'X')   ? 0
                      : (c == 'y' || c == 'Y') ? 1
                      : (c == 'z' || c == 'Z') ? 2
                                               : -1;
-    if (axis >= 0) return {axis, negative ? -1 : 1};
+    if (axis >= 0) return {axis, q[0] == '-' ? -1 : 1};
   }
   throw Error("The wrap quadrant '" + q +
               "' is not one of all, x, +x, -x, y, +y, -y, z, +z, -z (capitals allowed).");

@@ -108,6 +108,9 @@ bool applyOneWrap(const Model& model, const SimTK::State& s, const GeometryPathD
     }
   }
 
+  // As OpenSim, a chosen wrap without surface points (a degenerate
+  // ellipsoid wrap) counts as no wrap.
+  found = found && !ws.best.surfacePoints.empty();
   result.wrapped = found;
   result.body = wo.body;
   result.surfacePoints.clear();

@@ -4,10 +4,13 @@
 //
 // OpenSim's algorithm (WrapSphere.cpp): only a segment that passes through
 // the sphere wraps; the tangent points are those of the lines from each end
-// in the plane through both ends and the centre. Two OpenSim quirks are
-// kept because they change lengths: a far-side wrap (quadrant-limited) gets
-// the arc length -R (2 pi - angle), a negative number, and a segment passing
-// within 1e-5 (relative) of the centre gives NaN and is never chosen.
+// in the plane through both ends and the centre. OpenSim quirks kept because
+// they change results: a far-side wrap (quadrant-limited) gets the arc
+// length -R (2 pi - angle), a negative number; a segment passing within 1e-5
+// (relative) of the centre gets NaN tangent points and is never chosen; and
+// with a quadrant and both ends on its side, the "passes through" test
+// compares the distance from p1 to the line's point nearest the centre, in
+// metres, with 1.
 #pragma once
 
 #include "core/muscles/wrap_object.h"

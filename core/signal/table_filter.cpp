@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/io/xml.h"
 #include "core/signal/butterworth.h"
+#include "core/signal/interpolating_spline.h"
 #include "core/signal/padding.h"
 #include "core/signal/resample.h"
 
@@ -62,10 +63,14 @@ Table padAndLowpass(const Table& in, const std::vector<int>& columns, double cut
     rep.stepLimited = used != dt;
     dt = used;
     std::vector<double> newTimes = makeUniformTimes(times.front(), times.back(), dt);
-    for (std::vector<double>& column : data) {
+    // Quintic splines, all columns in one fit (they share the times).
+    std::vector<const double*> columns;
+    for (const std::vector<double>& column : data) columns.push_back(column.data());
+    const std::vector<FunctionPtr> fits = fitInterpolatingSplines(3, np, times.data(), columns);
+    for (size_t k = 0; k < data.size(); ++k) {
       std::vector<double> resampled(newTimes.size());
-      resampleWithSpline(times.data(), column.data(), np, newTimes, resampled.data());
-      column.swap(resampled);
+      for (size_t i = 0; i < newTimes.size(); ++i) resampled[i] = fits[k]->calcValue(newTimes[i]);
+      data[k].swap(resampled);
     }
     times.swap(newTimes);
     rep.resampled = true;

@@ -108,6 +108,13 @@ TEST_P(Leg39Id, MatchesOpenSim) {
   EXPECT_EQ(back.getMetadata("inDegrees"), "no");
   const Comparison again = compareWithOpenSim(back, reference, 0.01);
   EXPECT_LT(again.worstFraction, 1e-5);
+  // Not required (a last-digit rounding difference would be fine), but worth
+  // knowing: is the file OpenSim's, byte for byte?
+  const bool identical =
+      test::readFile(written[0]) ==
+      test::readFile(test::getSharedPath(kDir + "opensim_results/" + base + ".sto"));
+  std::printf("%s: written file byte-identical to OpenSim's: %s\n", setup.name,
+              identical ? "yes" : "no");
 
   // The tutorial question: knee torque at peak knee flexion in swing.
   const double t = findPeakFlexionTime();
@@ -120,6 +127,25 @@ TEST_P(Leg39Id, MatchesOpenSim) {
     kneePeak = std::max(kneePeak, std::fabs(reference.getValue(row, kneeCol)));
   EXPECT_NEAR(knee, setup.openSimKneeMoment, 0.01 * kneePeak);
   EXPECT_NEAR(knee, setup.openSimKneeMoment, 1e-4);
+}
+
+// The tutorial's question, answered: the knee torque at peak knee flexion in
+// swing, with 6 Hz, 12 Hz and no filtering, printed together.
+TEST(Leg39IdTutorial, KneeTorqueAtPeakKneeFlexion) {
+  const double t = findPeakFlexionTime();
+  const char* setups[] = {"lp6", "lp12", "nofilter"};
+  const double openSim[] = {3.58666179, 6.62703002, -10.63750591};
+  double ours[3];
+  for (int k = 0; k < 3; ++k) {
+    const InverseDynamicsResults r = run(readInverseDynamicsSettings(
+        test::getSharedPath(kDir + "leg39_ID_" + setups[k] + "_Setup.xml")));
+    ours[k] = kneeMomentAt(r.generalizedForces, t);
+    EXPECT_NEAR(ours[k], openSim[k], 1e-4) << setups[k];
+  }
+  std::printf(
+      "knee torque at peak knee flexion (t = %.4f s): 6 Hz %.4f N m, 12 Hz %.4f N m, "
+      "no filter %.4f N m\n",
+      t, ours[0], ours[1], ours[2]);
 }
 
 INSTANTIATE_TEST_SUITE_P(Setups, Leg39Id,

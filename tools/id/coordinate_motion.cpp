@@ -164,17 +164,25 @@ CoordinateTrajectories prepareCoordinateTrajectories(const Model& model, const T
   out.functions.assign(m.coordinates.size(), nullptr);
   out.fromMotion.assign(m.coordinates.size(), false);
   const std::vector<double>& times = prepared.getTimes();
+  // One quintic spline per column (a repeated label: the first column wins),
+  // all fitted in one GCVSPL call since they share the times.
+  std::vector<std::vector<double>> values;
+  std::vector<const double*> columns;
+  std::vector<int> fitted;  // coordinate of each fitted column
   for (size_t k = 0; k < used.size(); ++k) {
     const int c = usedCoordinate[k];
-    if (out.functions[c]) continue;  // a repeated label: the first column wins
-    const std::vector<double> values = prepared.getColumn(static_cast<int>(k));
-    try {
-      out.functions[c] = signal::fitInterpolatingSpline(kSplineHalfOrder, prepared.getNumRows(),
-                                                        times.data(), values.data());
-    } catch (const Error& e) {
-      throw Error(source + ": column '" + prepared.getLabels()[k] + "': " + e.what());
-    }
+    if (out.fromMotion[c]) continue;
     out.fromMotion[c] = true;
+    values.push_back(prepared.getColumn(static_cast<int>(k)));
+    fitted.push_back(c);
+  }
+  for (const std::vector<double>& v : values) columns.push_back(v.data());
+  try {
+    const std::vector<FunctionPtr> splines = signal::fitInterpolatingSplines(
+        kSplineHalfOrder, prepared.getNumRows(), times.data(), columns);
+    for (size_t k = 0; k < fitted.size(); ++k) out.functions[fitted[k]] = splines[k];
+  } catch (const Error& e) {
+    throw Error(source + ": " + e.what());
   }
   for (size_t c = 0; c < m.coordinates.size(); ++c) {
     if (out.functions[c]) continue;

@@ -81,19 +81,20 @@ void requireSimulatedForces(const Model& model, const ForceSelection& selection,
   bool anyMuscle = false, anyOther = false;
   std::string names;
   for (const std::string& n : selection.includedButNotSimulated) {
-    names += (names.empty() ? "" : ", ") + n;
-    bool muscle = false;
-    for (const ForceEntry& f : m.forceSet)
-      if (f.name == n) muscle = f.isMuscle;
-    (muscle ? anyMuscle : anyOther) = true;
+    for (const ForceEntry& f : m.forceSet) {
+      if (f.name != n) continue;
+      (f.isMuscle ? anyMuscle : anyOther) = true;
+      names += (names.empty() ? "" : ", ") + n + " (" + f.typeName + ")";
+    }
   }
-  std::string how = anyOther ? "<forces_to_exclude>All</forces_to_exclude>"
-                             : "<forces_to_exclude>Muscles</forces_to_exclude>";
+  const std::string how = anyOther ? "<forces_to_exclude>All</forces_to_exclude>"
+                                   : "<forces_to_exclude>Muscles</forces_to_exclude>";
   throw Error(context + ": " + std::to_string(selection.includedButNotSimulated.size()) +
-              " force(s) of model '" + m.name + "' would be included but are not simulated yet (" +
-              (anyMuscle ? "muscle forces are not simulated yet" : "not simulated") + "): " +
-              names + ". Their forces would be silently missing from the result; exclude them " +
-              "with " + how + " (or list their names or groups).");
+              " force(s) of model '" + m.name + "' would be included, but Kinesim does not " +
+              "simulate them yet" +
+              (anyMuscle ? " (these muscle forces are not simulated yet)" : "") + ": " + names +
+              ". Their forces would be silently missing from the result; " + "exclude them with " +
+              how + " (or list their names or groups).");
 }
 
 void applyForceSelection(const Model& model, const ForceSelection& selection, SimTK::State& s) {

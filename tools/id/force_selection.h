@@ -16,8 +16,9 @@ namespace kinesim {
 struct ForceSelection {
   // ForceSet member names (file order) that stay in and apply force.
   std::vector<std::string> included;
-  // Included members the Simbody system does not simulate (for now every
-  // muscle and actuator): leaving them in would silently drop their force.
+  // Included members the Simbody system does not simulate (e.g. Millard
+  // muscles, unsupported force types): leaving them in would silently drop
+  // their force.
   std::vector<std::string> includedButNotSimulated;
 };
 

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
+static bool ikTrace = std::getenv("IKTRACE") != nullptr;  // DEBUG
 
 namespace kinesim {
 
@@ -11,6 +14,17 @@ constexpr double kMinDamping = 1e-12;
 // Past this the steps are so short that no decrease is possible: the
 // objective sits on its rounding floor.
 constexpr double kMaxDamping = 1e12;
+// Newton steps start once an accepted step lowers the objective by less than
+// this fraction: the slow, nearly linear phase near a minimum, where
+// Gauss–Newton crawls. Far from it Gauss–Newton is safer (its model is
+// convex; an indefinite Hessian can lead to another, worse minimum).
+constexpr double kNewtonSwitchDecrease = 0.5;
+// After a rejected step λ is multiplied by kFailureGrowth (doubling on each
+// further failure) and is at least kFailureDamping: the undamped step of a
+// problem with a flat valley is only shortened by λ of the order of the
+// valley's relative curvature, so tiny λ would waste evaluations.
+constexpr double kFailureGrowth = 10;
+constexpr double kFailureDamping = 1e-6;
 
 double calcHalfSquaredNorm(const double* r, int m) {
   double s = 0;
@@ -18,9 +32,8 @@ double calcHalfSquaredNorm(const double* r, int m) {
   return 0.5 * s;
 }
 
-// In-place Cholesky of the n x n symmetric positive-definite matrix A (lower
-// triangle used), then solves A y = b into b. False if A is not positive
-// definite.
+// In-place Cholesky of the n x n symmetric matrix A (lower triangle used),
+// then solves A y = b into b. False if A is not positive definite.
 bool solveCholesky(double* A, int n, double* b) {
   for (int j = 0; j < n; ++j) {
     double d = A[j * n + j];
@@ -53,42 +66,70 @@ void BoundedLeastSquares::reserve(int n, int m) {
   auto grow = [](std::vector<double>& v, size_t size) {
     if (v.size() < size) v.resize(size);
   };
+  const size_t nn = static_cast<size_t>(n) * n;
   grow(r_, m);
   grow(rTrial_, m);
   grow(J_, static_cast<size_t>(m) * n);
   grow(JTrial_, static_cast<size_t>(m) * n);
   grow(xTrial_, n);
   grow(g_, n);
-  grow(H_, static_cast<size_t>(n) * n);
-  grow(A_, static_cast<size_t>(n) * n);
+  grow(HGaussNewton_, nn);
+  grow(HNewton_, nn);
+  grow(D_, n);
+  grow(A_, nn);
   grow(d_, n);
   grow(rhs_, n);
+  grow(held_, n);
   if (free_.size() < static_cast<size_t>(n)) free_.resize(n);
 }
 
-bool BoundedLeastSquares::calcStep(int n, double lambda) {
-  const int nf = static_cast<int>(std::count_if(free_.begin(), free_.begin() + n,
-                                                [](int f) { return f >= 0; }));
-  // Marquardt's scaling: damping proportional to each variable's own
-  // curvature, floored so a variable nothing depends on stays put.
-  double maxDiag = 0;
-  for (int i = 0; i < n; ++i) maxDiag = std::max(maxDiag, H_[i * n + i]);
-  const double floor = maxDiag > 0 ? 1e-12 * maxDiag : 1.0;
-  int a = 0;
-  for (int i = 0; i < n; ++i) {
-    if (free_[i] < 0) continue;
-    int b = 0;
-    for (int j = 0; j < n; ++j) {
-      if (free_[j] < 0) continue;
-      A_[a * nf + b] = H_[i * n + j];
-      ++b;
+bool BoundedLeastSquares::calcStep(int n, const double* H, double lambda, const double* x,
+                                   const double* lower, const double* upper, bool& onFace) {
+  onFace = false;
+  // held_[i]: the fixed displacement of a variable not solved for (0 for
+  // one resting on a bound, bound − x for one the step pushed onto a bound).
+  for (int pass = 0; pass <= n; ++pass) {
+    int nf = 0;
+    for (int i = 0; i < n; ++i)
+      if (free_[i] >= 0) free_[i] = nf++;
+    for (int i = 0, a = 0; i < n; ++i) {
+      if (free_[i] < 0) continue;
+      double rhs = -g_[i];
+      for (int j = 0, b = 0; j < n; ++j) {
+        if (free_[j] < 0) {
+          rhs -= H[i * n + j] * held_[j];
+          continue;
+        }
+        A_[a * nf + b] = H[i * n + j];
+        ++b;
+      }
+      A_[a * nf + a] += lambda * D_[i];
+      rhs_[a] = rhs;
+      ++a;
     }
-    A_[a * nf + a] += lambda * std::max(H_[i * n + i], floor);
-    rhs_[a] = -g_[i];
-    ++a;
+    if (!solveCholesky(A_.data(), nf, rhs_.data())) return false;
+    bool clamped = false;
+    for (int i = 0; i < n; ++i) {
+      if (free_[i] < 0) {
+        d_[i] = held_[i];
+        continue;
+      }
+      d_[i] = rhs_[free_[i]];
+      // A step that would leave the box: put the variable on the bound and
+      // solve again for the others (the model's minimum on that face).
+      if (x[i] + d_[i] < lower[i]) {
+        held_[i] = lower[i] - x[i];
+      } else if (x[i] + d_[i] > upper[i]) {
+        held_[i] = upper[i] - x[i];
+      } else {
+        continue;
+      }
+      free_[i] = -1;
+      clamped = true;
+    }
+    if (!clamped) return true;
+    onFace = true;
   }
-  if (!solveCholesky(A_.data(), nf, rhs_.data())) return false;
-  for (int i = 0; i < n; ++i) d_[i] = free_[i] >= 0 ? rhs_[free_[i]] : 0.0;
   return true;
 }
 
@@ -108,11 +149,15 @@ LeastSquaresReport BoundedLeastSquares::solve(LeastSquaresProblem& problem, doub
     return report;
   }
   double lambda = options_.initialDamping;
+  double growth = kFailureGrowth;  // for consecutive failures
+  bool newton = false;
 
-  while (report.iterations < options_.maxIterations) {
+  bool done = false;
+  while (!done && report.iterations < options_.maxIterations) {
     // Gradient and Gauss-Newton matrix.
     std::fill(g_.begin(), g_.begin() + n, 0.0);
-    std::fill(H_.begin(), H_.begin() + static_cast<size_t>(n) * n, 0.0);
+    double* HGN = HGaussNewton_.data();
+    std::fill(HGN, HGN + static_cast<size_t>(n) * n, 0.0);
     for (int k = 0; k < m; ++k) {
       const double* row = &J_[static_cast<size_t>(k) * n];
       const double rk = r_[k];
@@ -120,38 +165,54 @@ LeastSquaresReport BoundedLeastSquares::solve(LeastSquaresProblem& problem, doub
         const double ji = row[i];
         if (ji == 0) continue;
         g_[i] += ji * rk;
-        double* Hi = &H_[static_cast<size_t>(i) * n];
+        double* Hi = HGN + static_cast<size_t>(i) * n;
         for (int j = i; j < n; ++j) Hi[j] += ji * row[j];
       }
     }
     for (int i = 0; i < n; ++i)
-      for (int j = 0; j < i; ++j) H_[i * n + j] = H_[j * n + i];
-    // Active set: held on a bound the gradient pushes against.
-    int nf = 0;
-    for (int i = 0; i < n; ++i) {
-      const bool held = (x[i] <= lower[i] && g_[i] > 0) || (x[i] >= upper[i] && g_[i] < 0);
-      free_[i] = held ? -1 : nf++;
-    }
-    if (nf == 0) {
-      report.converged = true;
-      break;
+      for (int j = 0; j < i; ++j) HGN[i * n + j] = HGN[j * n + i];
+    // Marquardt's scaling: damping proportional to each variable's own
+    // Gauss–Newton curvature, floored so a variable nothing depends on stays
+    // put.
+    double maxDiag = 0;
+    for (int i = 0; i < n; ++i) maxDiag = std::max(maxDiag, HGN[i * n + i]);
+    const double floor = maxDiag > 0 ? 1e-12 * maxDiag : 1.0;
+    for (int i = 0; i < n; ++i) D_[i] = std::max(HGN[i * n + i], floor);
+    bool useNewton = false;
+    if (newton) {
+      std::copy(HGN, HGN + static_cast<size_t>(n) * n, HNewton_.begin());
+      useNewton = problem.addSecondOrderTerm(HNewton_.data());
     }
 
     bool accepted = false;
-    bool done = false;
     while (!accepted && !done) {
       ++report.iterations;
-      if (!calcStep(n, lambda)) {
-        lambda = std::max(lambda * 10, 1e-6);
-        if (lambda > kMaxDamping) done = true;
+      // Active set: variables on a bound the gradient pushes against.
+      for (int i = 0; i < n; ++i) {
+        const bool held = (x[i] <= lower[i] && g_[i] > 0) || (x[i] >= upper[i] && g_[i] < 0);
+        free_[i] = held ? -1 : 0;
+        held_[i] = 0;
+      }
+      if (std::none_of(free_.begin(), free_.begin() + n, [](int v) { return v >= 0; })) {
+        report.converged = true;
+        done = true;
+        break;
+      }
+      const double* H = useNewton ? HNewton_.data() : HGN;
+      bool onFace = false;
+      if (!calcStep(n, H, lambda, x, lower, upper, onFace)) {
+        if (useNewton) {
+          useNewton = false;  // the Hessian is not positive here: Gauss–Newton
+        } else {
+          lambda = std::max(lambda * 10, 1e-6);
+          if (lambda > kMaxDamping) done = true;
+        }
+        if (report.iterations >= options_.maxIterations) done = true;
         continue;
       }
-      bool projected = false;
       double stepMax = 0;
       for (int i = 0; i < n; ++i) {
-        const double t = x[i] + d_[i];
-        xTrial_[i] = std::clamp(t, lower[i], upper[i]);
-        projected = projected || xTrial_[i] != t;
+        xTrial_[i] = std::clamp(x[i] + d_[i], lower[i], upper[i]);
         d_[i] = xTrial_[i] - x[i];
         stepMax = std::max(stepMax, std::fabs(d_[i]));
       }
@@ -160,30 +221,36 @@ LeastSquaresReport BoundedLeastSquares::solve(LeastSquaresProblem& problem, doub
         done = true;
         break;
       }
-      // Decrease the Gauss-Newton model predicts for the step taken.
+      // Decrease the model predicts for the step taken.
       double gd = 0, dHd = 0;
       for (int i = 0; i < n; ++i) {
         if (d_[i] == 0) continue;
         gd += g_[i] * d_[i];
-        const double* Hi = &H_[static_cast<size_t>(i) * n];
+        const double* Hi = H + static_cast<size_t>(i) * n;
         double s = 0;
         for (int j = 0; j < n; ++j) s += Hi[j] * d_[j];
         dHd += d_[i] * s;
       }
       const double predicted = -(gd + 0.5 * dHd);
-      const bool negligible = !projected && predicted <= options_.relativeDecreaseTolerance * f;
+      const bool negligible = predicted <= options_.relativeDecreaseTolerance * f;
 
       problem.calcResiduals(xTrial_.data(), rTrial_.data(), JTrial_.data());
       ++report.evaluations;
       const double fTrial = calcHalfSquaredNorm(rTrial_.data(), m);
+      if (ikTrace) std::printf("  it %d N%d lambda %.1e step %.2e pred %.3e actual %.3e f %.15e proj %d neg %d\n", report.iterations, (int)useNewton, lambda, stepMax, predicted, f - fTrial, f, onFace, negligible);
       if (fTrial < f || (negligible && fTrial <= f)) {
+        const double rho = predicted > 0 ? (f - fTrial) / predicted : 1.0;
+        if (!newton && f - fTrial < kNewtonSwitchDecrease * f) newton = true;
         std::copy(xTrial_.begin(), xTrial_.begin() + n, x);
         std::swap(r_, rTrial_);
         std::swap(J_, JTrial_);
         f = fTrial;
-        lambda = std::max(lambda / 10, kMinDamping);
+        // Nielsen's update: shrink λ the more the model was right.
+        const double t = 2 * rho - 1;
+        lambda = std::max(lambda * std::max(1.0 / 3, 1 - t * t * t), kMinDamping);
+        growth = kFailureGrowth;
         accepted = true;
-        if (negligible || stepMax < options_.stepTolerance) {
+        if (negligible || (stepMax < options_.stepTolerance && !onFace)) {
           report.converged = true;
           done = true;
         }
@@ -192,7 +259,9 @@ LeastSquaresReport BoundedLeastSquares::solve(LeastSquaresProblem& problem, doub
         report.converged = true;
         done = true;
       } else {
-        lambda *= 10;
+        // A shorter step: λ grows, by more on each consecutive failure.
+        lambda = std::max(lambda * growth, kFailureDamping);
+        growth *= 2;
         if (lambda > kMaxDamping) {
           report.converged = true;
           done = true;
@@ -200,7 +269,6 @@ LeastSquaresReport BoundedLeastSquares::solve(LeastSquaresProblem& problem, doub
       }
       if (report.iterations >= options_.maxIterations) done = true;
     }
-    if (done) break;
   }
   report.objective = f;
   return report;

@@ -23,6 +23,14 @@ InverseKinematicsObjective::InverseKinematicsObjective(const Model& model,
   observed_.assign(nm, SimTK::Vec3(SimTK::NaN));
   markerScale_.assign(nm, 0.0);
   references_.assign(problem_.coordinateGoals.size(), 0.0);
+  markerForce_.assign(nm, SimTK::Vec3(0));
+  markerPoint_.assign(nm, SimTK::Vec3(0));
+  subtreeForce_.assign(kinematics_.getNumJoints(), SimTK::Vec3(0));
+  subtreeMoment_.assign(kinematics_.getNumJoints(), SimTK::Mat33(0));
+  const size_t nc = roles_.size(), nv = getNumVariables();
+  hessianQ_.assign(nc * nc, 0.0);
+  gradientQ_.assign(nc, 0.0);
+  if (eliminate_) curvatureQ_.assign(nc * nv * nv, 0.0);
 }
 
 void InverseKinematicsObjective::buildVariables(const Model& model) {
@@ -245,11 +253,14 @@ void InverseKinematicsObjective::calcResiduals(const double* x, double* r, doubl
     const double s = markerScale_[k];
     if (s == 0) {
       r[i] = r[i + 1] = r[i + 2] = 0;
+      markerForce_[k] = SimTK::Vec3(0);
       continue;
     }
     const IKMarkerGoal& g = problem_.markers[k];
     const SimTK::Vec3 p = kinematics_.findStationLocation(g.body, g.stationInBody);
     const SimTK::Vec3 e = p - observed_[k];
+    markerPoint_[k] = p;
+    markerForce_[k] = (s * s) * e;
     r[i] = s * e[0];
     r[i + 1] = s * e[1];
     r[i + 2] = s * e[2];
@@ -276,6 +287,155 @@ void InverseKinematicsObjective::calcResiduals(const double* x, double* r, doubl
     if (J) addCoordinateDerivative(g.coordinate, s, J + static_cast<size_t>(i) * nv);
   }
   addConstraintRows(q, r + i, J ? J + static_cast<size_t>(i) * nv : nullptr);
+}
+
+bool InverseKinematicsObjective::addSecondOrderTerm(double* H) {
+  const FastKinematics& k = kinematics_;
+  const int nc = static_cast<int>(roles_.size());
+  const int nv = getNumVariables();
+  const int nj = k.getNumJoints();
+  kinematics_.calcPose(q_.data(), 2);
+
+  // Per joint, the markers' e and p eᵀ summed over everything outboard.
+  std::fill(subtreeForce_.begin(), subtreeForce_.end(), SimTK::Vec3(0));
+  std::fill(subtreeMoment_.begin(), subtreeMoment_.end(), SimTK::Mat33(0));
+  for (size_t m = 0; m < problem_.markers.size(); ++m) {
+    if (markerScale_[m] == 0) continue;
+    const int j = k.getBodyJoint(problem_.markers[m].body);
+    if (j < 0) continue;  // on ground: nothing moves it
+    const SimTK::Vec3& e = markerForce_[m];
+    const SimTK::Vec3& p = markerPoint_[m];
+    subtreeForce_[j] += e;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) subtreeMoment_[j](a, b) += p[a] * e[b];
+  }
+  for (int j = nj - 1; j >= 0; --j) {
+    const int parent = k.getJointParent(j);
+    if (parent < 0) continue;
+    subtreeForce_[parent] += subtreeForce_[j];
+    subtreeMoment_[parent] += subtreeMoment_[j];
+  }
+
+  // Σ e·∂²p/∂q_c∂q_d in coordinate space (see FastKinematics for the
+  // closed forms), using Σ e·(a × (b × x)) = aᵀ(Σ x eᵀ)b − (a·b)·Σ e·x.
+  std::fill(hessianQ_.begin(), hessianQ_.end(), 0.0);
+  auto add = [&](int c, int d, double h) {
+    hessianQ_[c * nc + d] += h;
+    if (c != d) hessianQ_[d * nc + c] += h;
+  };
+  for (int j2 = 0; j2 < nj; ++j2) {
+    const SimTK::Vec3& E = subtreeForce_[j2];
+    const SimTK::Mat33& M = subtreeMoment_[j2];
+    if (E == SimTK::Vec3(0) && M == SimTK::Mat33(0)) continue;
+    const double trM = M(0, 0) + M(1, 1) + M(2, 2);
+    const SimTK::Vec3 xCrossE(M(1, 2) - M(2, 1), M(2, 0) - M(0, 2), M(0, 1) - M(1, 0));
+    const SimTK::Vec3& o = k.getJointOrigin(j2);
+    // The same sums about the joint's origin.
+    SimTK::Mat33 Mo = M;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) Mo(a, b) -= o[a] * E[b];
+    const double trMo = trM - SimTK::dot(o, E);
+    const SimTK::Vec3 rCrossE = xCrossE - SimTK::cross(o, E);
+    const std::vector<int>& coords = k.getJointCoordinates(j2);
+    for (size_t sd = 0; sd < coords.size(); ++sd) {
+      const int d = coords[sd];
+      const SimTK::Vec3& wd = k.getAngularDerivative(d);
+      for (size_t sc = 0; sc <= sd; ++sc) {
+        const int c = coords[sc];
+        const SimTK::Vec3& wc = k.getAngularDerivative(c);
+        add(c, d,
+            SimTK::dot(k.getJointAngularSecondDerivative(c, d), rCrossE) +
+                SimTK::dot(wc, Mo * wd) - SimTK::dot(wc, wd) * trMo +
+                SimTK::dot(k.getJointLinearSecondDerivative(c, d), E));
+      }
+      const SimTK::Vec3 u = SimTK::cross(k.getLinearDerivative(d), E) + M * wd;
+      for (int j1 = k.getJointParent(j2); j1 >= 0; j1 = k.getJointParent(j1)) {
+        for (int c : k.getJointCoordinates(j1)) {
+          const SimTK::Vec3& wc = k.getAngularDerivative(c);
+          add(c, d, SimTK::dot(wc, u) - SimTK::dot(wc, wd) * trM);
+        }
+      }
+    }
+  }
+
+  // Couplers held by a penalty: r = √w_c·(scale·f − q_dep).
+  double args[kMaxCouplerArguments];
+  if (constraintScale_ > 0) {
+    const double cs = constraintScale_;
+    for (const Coupler& cp : couplers_) {
+      const int na = static_cast<int>(cp.independents.size());
+      for (int a = 0; a < na; ++a) args[a] = q_[cp.independents[a]];
+      const double r = cs * (cp.scale * cp.function->calcValue(args) - q_[cp.dependent]);
+      for (int a = 0; a < na; ++a)
+        for (int b = 0; b < na; ++b) {
+          const int ab[2] = {a, b};
+          hessianQ_[cp.independents[a] * nc + cp.independents[b]] +=
+              r * cs * cp.scale * cp.function->calcPartialDerivative(ab, 2, args);
+        }
+    }
+  }
+
+  if (!eliminate_) {
+    for (int a = 0; a < nv; ++a)
+      for (int b = 0; b < nv; ++b)
+        H[a * nv + b] += hessianQ_[variableCoordinates_[a] * nc + variableCoordinates_[b]];
+    return true;
+  }
+
+  // Infinity: Qᵀ H_q Q + Σ_c (∂½‖r‖²/∂q_c) ∂²q_c/∂x², Q = ∂q/∂x.
+  for (int c = 0; c < nc; ++c) {
+    if (hessianQ_[c * nc + c] == 0 && roles_[c] == Role::Fixed) continue;
+    const double* Qc = &dqdx_[static_cast<size_t>(c) * nv];
+    for (int d = 0; d < nc; ++d) {
+      const double h = hessianQ_[c * nc + d];
+      if (h == 0) continue;
+      const double* Qd = &dqdx_[static_cast<size_t>(d) * nv];
+      for (int a = 0; a < nv; ++a) {
+        if (Qc[a] == 0) continue;
+        for (int b = 0; b < nv; ++b) H[a * nv + b] += h * Qc[a] * Qd[b];
+      }
+    }
+  }
+  // The gradient in q of the dependents, and their curvature in x.
+  std::fill(gradientQ_.begin(), gradientQ_.end(), 0.0);
+  for (int c = 0; c < nc; ++c) {
+    if (roles_[c] != Role::Dependent) continue;
+    const int j = k.getCoordinateJoint(c);
+    const SimTK::Mat33& M = subtreeMoment_[j];
+    const SimTK::Vec3 xCrossE(M(1, 2) - M(2, 1), M(2, 0) - M(0, 2), M(0, 1) - M(1, 0));
+    gradientQ_[c] = SimTK::dot(k.getLinearDerivative(c), subtreeForce_[j]) +
+                    SimTK::dot(k.getAngularDerivative(c), xCrossE);
+  }
+  for (size_t g = 0; g < problem_.coordinateGoals.size(); ++g) {
+    const int c = problem_.coordinateGoals[g].coordinate;
+    if (roles_[c] == Role::Dependent)
+      gradientQ_[c] += problem_.coordinateGoals[g].weight * (q_[c] - references_[g]);
+  }
+  const size_t block = static_cast<size_t>(nv) * nv;
+  for (const Coupler& cp : couplers_) {
+    const int na = static_cast<int>(cp.independents.size());
+    for (int a = 0; a < na; ++a) args[a] = q_[cp.independents[a]];
+    double* curv = &curvatureQ_[cp.dependent * block];
+    std::fill(curv, curv + block, 0.0);
+    for (int a = 0; a < na; ++a) {
+      const int ca = cp.independents[a];
+      const double fa = cp.scale * cp.function->calcPartialDerivative(&a, 1, args);
+      if (roles_[ca] == Role::Dependent)
+        for (size_t i = 0; i < block; ++i) curv[i] += fa * curvatureQ_[ca * block + i];
+      const double* Qa = &dqdx_[static_cast<size_t>(ca) * nv];
+      for (int b = 0; b < na; ++b) {
+        const int ab[2] = {a, b};
+        const double fab = cp.scale * cp.function->calcPartialDerivative(ab, 2, args);
+        if (fab == 0) continue;
+        const double* Qb = &dqdx_[static_cast<size_t>(cp.independents[b]) * nv];
+        for (int u = 0; u < nv; ++u)
+          for (int v = 0; v < nv; ++v) curv[u * nv + v] += fab * Qa[u] * Qb[v];
+      }
+    }
+    const double gc = gradientQ_[cp.dependent];
+    for (size_t i = 0; i < block; ++i) H[i] += gc * curv[i];
+  }
+  return true;
 }
 
 double InverseKinematicsObjective::calcObjectiveAtCoordinates(const double* q) {

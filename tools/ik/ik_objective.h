@@ -18,6 +18,12 @@
 //   rounding and the constraint rows vanish. Jacobians follow by the chain
 //   rule through the couplers.
 // Clamped coordinates that are variables get their range as bounds.
+//
+// The second-order term: for the markers, Σ e_i·∂²p_i/∂q_c∂q_d with
+// e_i = (w_i/Σw)(p_i − m_i) needs only, per joint J, the sums over the markers
+// outboard of J of e_i and of p_i e_iᵀ (FastKinematics gives the second
+// derivatives in closed form), so it costs O(coordinates²), not O(markers ×
+// coordinates²).
 #pragma once
 
 #include <vector>
@@ -41,6 +47,11 @@ class InverseKinematicsObjective : public LeastSquaresProblem {
   int getNumVariables() const override { return static_cast<int>(variableCoordinates_.size()); }
   int getNumResiduals() const override { return numResiduals_; }
   void calcResiduals(const double* x, double* r, double* J) override;
+  // The exact Σ r_i ∇²r_i (markers through FastKinematics' second
+  // derivatives aggregated per subtree, coupler curvature, and with Infinity
+  // the curvature of the eliminated coordinates), so the solver takes Newton
+  // steps.
+  bool addSecondOrderTerm(double* H) override;
 
   // The frame to fit: observed positions (metres, NaN if missing) of each
   // marker in use, in problem order; the time for coordinate references; the
@@ -112,6 +123,14 @@ class InverseKinematicsObjective : public LeastSquaresProblem {
   // Workspace.
   std::vector<double> q_;
   std::vector<double> dqdx_;  // Infinity: nc x nv, row-major
+  std::vector<double> residuals_;         // the latest calcResiduals' r
+  std::vector<SimTK::Vec3> markerForce_;  // e_i per marker (0 if unobserved)
+  std::vector<SimTK::Vec3> markerPoint_;  // p_i
+  std::vector<SimTK::Vec3> subtreeForce_;   // per joint: Σ e_i outboard
+  std::vector<SimTK::Mat33> subtreeMoment_; // per joint: Σ p_i e_iᵀ outboard
+  std::vector<double> hessianQ_;     // nc x nc
+  std::vector<double> gradientQ_;    // nc: ∂(½‖r‖²)/∂q, Infinity only
+  std::vector<double> curvatureQ_;   // Infinity: per coordinate nv x nv, ∂²q/∂x²
 };
 
 }  // namespace kinesim

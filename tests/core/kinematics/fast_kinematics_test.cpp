@@ -181,6 +181,47 @@ TEST(FastKinematics, MatchesSimbodyOnLeg39) {
   std::printf("largest difference from Simbody (leg39): %.3g\n", worst);
 }
 
+// ∂²x/∂q_c∂q_d against central differences of the analytic Jacobian, for
+// every pair of coordinates, on every body (the reversed joint's own terms
+// come from differences inside FastKinematics, hence the looser bound).
+TEST(FastKinematics, SecondDerivativesMatchDifferencesOfTheJacobian) {
+  const auto model = buildModel(makeZooModel());
+  FastKinematics fast(model->getDescription()), probe(model->getDescription());
+  const int nc = model->getNumCoordinates();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> angle(-1.0, 1.0);
+  const SimTK::Vec3 station(0.05, 0.11, -0.08);
+  std::vector<double> q(nc), Jp(3 * nc), Jm(3 * nc);
+  double worst = 0;
+  for (int pose = 0; pose < 5; ++pose) {
+    for (int c = 0; c < nc; ++c) q[c] = angle(rng);
+    fast.calcPose(q.data(), 2);
+    for (int b = 1; b < model->getNumBodies(); ++b) {
+      const SimTK::Vec3 x = fast.findStationLocation(b, station);
+      const std::vector<int>& moving = fast.getCoordinatesMovingBody(b);
+      for (int d : moving) {
+        const double h = 1e-6;
+        std::vector<double> qp = q, qm = q;
+        qp[d] += h;
+        qm[d] -= h;
+        probe.calcPose(qp.data(), 1);
+        probe.calcStationJacobian(b, station, Jp.data());
+        probe.calcPose(qm.data(), 1);
+        probe.calcStationJacobian(b, station, Jm.data());
+        for (int c : moving) {
+          const SimTK::Vec3 a = fast.calcStationSecondDerivative(c, d, x);
+          for (int i = 0; i < 3; ++i) {
+            const double ref = (Jp[3 * c + i] - Jm[3 * c + i]) / (2 * h);
+            EXPECT_NEAR(a[i], ref, 2e-7) << "body b" << b << " d2x/dq" << c << "dq" << d;
+            worst = std::max(worst, std::fabs(a[i] - ref));
+          }
+        }
+      }
+    }
+  }
+  std::printf("largest second-derivative difference from differences: %.3g\n", worst);
+}
+
 TEST(FastKinematics, PoseWithoutDerivativesGivesTheSameTransforms) {
   const auto model = buildModel(makeZooModel());
   FastKinematics a(model->getDescription()), b(model->getDescription());

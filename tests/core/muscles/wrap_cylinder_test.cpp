@@ -31,9 +31,8 @@ TEST(WrapCylinder, LineClearOfTheCylinderDoesNotWrap) {
   WrapLineResult out;
   EXPECT_EQ(wrapLineOverCylinder(1.0, 10.0, kAll, true, Vec3(2, 1.5, 0), Vec3(-2, 1.5, 0), out),
             WrapStatus::NoWrap);
-  EXPECT_EQ(
-      wrapLineOverCylinder(1.0, 10.0, kAll, true, Vec3(2, 1.01, -1), Vec3(-2, 1.01, 1), out),
-      WrapStatus::NoWrap);
+  EXPECT_EQ(wrapLineOverCylinder(1.0, 10.0, kAll, true, Vec3(2, 1.01, -1), Vec3(-2, 1.01, 1), out),
+            WrapStatus::NoWrap);
   EXPECT_FALSE(out.pointsSet);
   EXPECT_TRUE(out.surfacePoints.empty());
 }
@@ -45,7 +44,10 @@ TEST(WrapCylinder, MatchesOpenSimsSolutions) {
   };
   // Radius 1, length 10, all quadrants.
   const Case cases[] = {
-      {{2, 0.9, 0}, {-2, 1.0, 0}, {0.0505759009075089, 0.998720220205536, 0}, {0, 1, 0},
+      {{2, 0.9, 0},
+       {-2, 1.0, 0},
+       {0.0505759009075089, 0.998720220205536, 0},
+       {0, 1, 0},
        0.0505974872969326},
       {{2, -2, 0},
        {-2, 2.1, 0},
@@ -58,8 +60,7 @@ TEST(WrapCylinder, MatchesOpenSimsSolutions) {
       WrapLineResult out;
       const Vec3& a = reversed ? c.p2 : c.p1;
       const Vec3& b = reversed ? c.p1 : c.p2;
-      ASSERT_EQ(wrapLineOverCylinder(1.0, 10.0, kAll, true, a, b, out),
-                WrapStatus::MandatoryWrap);
+      ASSERT_EQ(wrapLineOverCylinder(1.0, 10.0, kAll, true, a, b, out), WrapStatus::MandatoryWrap);
       expectVecNear(out.r1, reversed ? c.r2 : c.r1, 1e-9);
       expectVecNear(out.r2, reversed ? c.r1 : c.r2, 1e-9);
       EXPECT_NEAR(out.length, c.length, 1e-9);
@@ -126,8 +127,7 @@ TEST(WrapCylinder, QuadrantSendsThePathRoundTheOtherSide) {
   const double lower = std::atan2(-0.5, 2) - std::acos(R / d);
   EXPECT_NEAR(free.length, R * (SimTK::Pi - 2 * std::fabs(lower)), 1e-12);
 
-  ASSERT_EQ(wrapLineOverCylinder(R, 10, WrapQuadrant{1, 1}, true, p1, p2, up),
-            WrapStatus::Wrapped);
+  ASSERT_EQ(wrapLineOverCylinder(R, 10, WrapQuadrant{1, 1}, true, p1, p2, up), WrapStatus::Wrapped);
   const double upper = std::atan2(-0.5, 2) + std::acos(R / d);
   expectVecNear(up.r1, Vec3(std::cos(upper), std::sin(upper), 0), 1e-12);
   expectVecNear(up.r2, Vec3(-std::cos(upper), std::sin(upper), 0), 1e-12);
@@ -141,9 +141,9 @@ TEST(WrapCylinder, QuadrantSendsThePathRoundTheOtherSide) {
   expectVecNear(down.r1, free.r1, 1e-12);
 
   // Both ends on the allowed side and the segment clear: no wrap.
-  EXPECT_EQ(wrapLineOverCylinder(R, 10, WrapQuadrant{1, 1}, true, Vec3(2, 1.5, 0),
-                                 Vec3(-2, 1.5, 0), up),
-            WrapStatus::NoWrap);
+  EXPECT_EQ(
+      wrapLineOverCylinder(R, 10, WrapQuadrant{1, 1}, true, Vec3(2, 1.5, 0), Vec3(-2, 1.5, 0), up),
+      WrapStatus::NoWrap);
 }
 
 TEST(WrapCylinder, EndPointInsideIsReported) {

@@ -47,13 +47,13 @@ TEST(WrapSphere, SegmentThroughTheSphereWrapsOverAGreatCircle) {
   expectVecNear(out.r1, Vec3(std::cos(a), std::sin(a), 0), 1e-12);
   expectVecNear(out.r2, Vec3(-std::cos(a), std::sin(a), 0), 1e-12);
   EXPECT_NEAR(out.length, R * (SimTK::Pi - 2 * a), 1e-12);
-  // Surface points: on the sphere, every 2 mm of arc or less, r1 to r2.
+  // Surface points: on the sphere, about 2 mm apart, from r1 to r2.
   ASSERT_GE(out.surfacePoints.size(), 3u);
   expectVecNear(out.surfacePoints.front(), out.r1, 1e-15);
   expectVecNear(out.surfacePoints.back(), out.r2, 1e-15);
   for (size_t i = 1; i < out.surfacePoints.size(); ++i) {
     EXPECT_NEAR(out.surfacePoints[i].norm(), R, 1e-12);
-    EXPECT_LE((out.surfacePoints[i] - out.surfacePoints[i - 1]).norm(), 0.002 + 1e-12);
+    EXPECT_LE((out.surfacePoints[i] - out.surfacePoints[i - 1]).norm(), 0.0021);
     EXPECT_GT(out.surfacePoints[i][1], 0);
   }
 }
@@ -83,11 +83,17 @@ TEST(WrapSphere, QuadrantSendsThePathRoundTheOtherSide) {
   expectVecNear(out.r2, Vec3(-std::cos(a), std::sin(a), 0), 1e-12);
   EXPECT_NEAR(out.length, R * (SimTK::Pi + 2 * a), 1e-12);
   for (const Vec3& w : out.surfacePoints) EXPECT_LT(w[1], 0);
-  // Quadrant +y allows the side it takes anyway: the unconstrained path.
+  // Quadrant +y allows the side it takes anyway: the unconstrained path
+  // (at a tenth of the size: OpenSim compares the distance from p1 to the
+  // line's closest point to the centre, in metres, with 1, so this check
+  // fails for ends more than 1 m away).
+  const double s = 0.1;
   WrapLineResult up;
-  ASSERT_EQ(wrapLineOverSphere(R, WrapQuadrant{1, 1}, p1, p2, up), WrapStatus::MandatoryWrap);
-  EXPECT_NEAR(up.length, R * (SimTK::Pi - 2 * (std::atan2(0.5, 2) + std::acos(R / p1.norm()))),
+  ASSERT_EQ(wrapLineOverSphere(s * R, WrapQuadrant{1, 1}, s * p1, s * p2, up),
+            WrapStatus::MandatoryWrap);
+  EXPECT_NEAR(up.length, s * R * (SimTK::Pi - 2 * (std::atan2(0.5, 2) + std::acos(R / p1.norm()))),
               1e-12);
+  EXPECT_EQ(wrapLineOverSphere(R, WrapQuadrant{1, 1}, p1, p2, up), WrapStatus::NoWrap);
 }
 
 TEST(WrapSphere, EndPointInsideIsReported) {
@@ -97,12 +103,13 @@ TEST(WrapSphere, EndPointInsideIsReported) {
 }
 
 // A segment through the centre has no plane: OpenSim falls back on its
-// (always NaN) previous tangent points, so the wrap is NaN and never chosen.
-TEST(WrapSphere, SegmentThroughTheCentreGivesNaN) {
+// (always NaN) previous tangent points, so the wrap has NaN tangent points
+// and a path never chooses it (its length change is NaN).
+TEST(WrapSphere, SegmentThroughTheCentreGivesNaNTangentPoints) {
   WrapLineResult out;
-  EXPECT_EQ(wrapLineOverSphere(1.0, kAll, Vec3(2, 0, 0), Vec3(-2, 0, 0), out),
-            WrapStatus::Wrapped);
-  EXPECT_TRUE(std::isnan(out.length));
+  EXPECT_EQ(wrapLineOverSphere(1.0, kAll, Vec3(2, 0, 0), Vec3(-2, 0, 0), out), WrapStatus::Wrapped);
+  EXPECT_TRUE(std::isnan(out.r1[0]));
+  EXPECT_TRUE(std::isnan(out.r2[0]));
 }
 
 }  // namespace

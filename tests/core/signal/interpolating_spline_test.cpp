@@ -63,6 +63,25 @@ TEST(InterpolatingSpline, SameOnLeg39Motion) {
   std::printf("leg39 IK columns: largest relative difference %.3g\n", worst);
 }
 
+TEST(InterpolatingSpline, ColumnsFittedTogetherEqualSeparateFits) {
+  const Table ik = readStorage(test::getSharedPath("reference/leg39_id/leg39_swing_ik.sto"));
+  const int n = ik.getNumRows();
+  std::vector<std::vector<double>> columns;
+  std::vector<const double*> pointers;
+  for (int c = 0; c < ik.getNumColumns(); ++c) columns.push_back(ik.getColumn(c));
+  for (const auto& c : columns) pointers.push_back(c.data());
+  const std::vector<FunctionPtr> together =
+      fitInterpolatingSplines(3, n, ik.getTimes().data(), pointers);
+  ASSERT_EQ(together.size(), columns.size());
+  for (size_t c = 0; c < columns.size(); ++c) {
+    const FunctionPtr alone = fitInterpolatingSpline(3, n, ik.getTimes().data(), pointers[c]);
+    for (double t = -0.05; t < 0.45; t += 0.0037) {
+      EXPECT_EQ(together[c]->calcValue(t), alone->calcValue(t)) << c << " " << t;
+      EXPECT_EQ(together[c]->calcDerivative2(t), alone->calcDerivative2(t)) << c << " " << t;
+    }
+  }
+}
+
 TEST(InterpolatingSpline, RejectsUnusableData) {
   const std::vector<double> x = {0, 1, 2, 3, 4}, y = {0, 1, 0, 1, 0};
   EXPECT_THROW(fitInterpolatingSpline(3, 5, x.data(), y.data()), Error);

@@ -65,6 +65,11 @@ TEST(CoordinateMotion, SineBelowTheCutoffKeepsItsDerivatives) {
   EXPECT_TRUE(m.filtered);
   EXPECT_FALSE(m.resampled);
   EXPECT_EQ(m.preparedRows, 201 + 2 * 100);
+  // With the default (infinite) time range the padded rows are solved too,
+  // as in OpenSim: times run past both ends of the motion.
+  EXPECT_EQ(static_cast<int>(m.times.size()), m.preparedRows);
+  EXPECT_NEAR(m.times.front(), -1.0, 1e-12);
+  EXPECT_NEAR(m.times.back(), 3.0, 1e-12);
   for (double t = 0.3; t < 1.7; t += 0.1) {
     const Sample s = at(m, t);
     EXPECT_NEAR(s.q, q(t), 5e-4) << t;
