@@ -114,6 +114,10 @@ std::string makeScratchCopy() {
   if (!dir.empty()) return dir;
   dir = (fs::temp_directory_path() / ("kinesim_id_bench_" + std::to_string(::getpid()))).string();
   fs::create_directories(dir);
+  std::atexit([] {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  });
   for (const char* f : {"leg39.osim", "leg39_swing_ik.sto", "leg39_ID_lp6_Setup.xml",
                         "leg39_ID_lp12_Setup.xml", "leg39_ID_nofilter_Setup.xml"})
     fs::copy_file(kDir + f, dir + "/" + f, fs::copy_options::overwrite_existing);

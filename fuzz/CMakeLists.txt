@@ -20,6 +20,7 @@ function(kinesim_fuzz_if_tool tool)
 endfunction()
 kinesim_fuzz_if_tool(ik ik_setup)
 kinesim_fuzz_if_tool(id id_setup external_loads)
+kinesim_fuzz_if_tool(forward fd_setup control_set)
 
 foreach(t ${KINESIM_FUZZ_TARGETS})
   add_executable(fuzz_${t} fuzz_main.cpp)

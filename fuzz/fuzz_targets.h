@@ -41,5 +41,7 @@ Outcome runObj(const uint8_t* data, size_t size);
 Outcome runIKSetup(const uint8_t* data, size_t size);
 Outcome runIDSetup(const uint8_t* data, size_t size);
 Outcome runExternalLoads(const uint8_t* data, size_t size);
+Outcome runFDSetup(const uint8_t* data, size_t size);
+Outcome runControlSet(const uint8_t* data, size_t size);
 
 }  // namespace kinesim::fuzz

@@ -5,9 +5,8 @@
 
 #include "app/document/model_document.h"
 #include "app/shell/file_kinds.h"
-#include "core/log.h"
-
 #include "app/viewer/screenshot.h"
+#include "core/log.h"
 
 namespace kinesim {
 

@@ -9,7 +9,7 @@ namespace kinesim {
 
 namespace {
 
-const SimTK::UnitVec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
+const fast::Vec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
 
 // The axes of a fixed-layout joint as a spatial transform: which of the six
 // axes each mobilizer coordinate drives, and the axis direction. Simbody's
@@ -18,7 +18,7 @@ const SimTK::UnitVec3 kX(1, 0, 0), kY(0, 1, 0), kZ(0, 0, 1);
 // translation in F, Planar is Z plus X-Y translation.
 struct FixedAxis {
   int axis;  // 0..2 rotation, 3..5 translation
-  SimTK::UnitVec3 direction;
+  fast::Vec3 direction;
 };
 
 std::vector<FixedAxis> getFixedLayout(JointType type) {
@@ -52,11 +52,11 @@ bool isLinearOfOne(const FunctionPtr& f, size_t numCoordinates) {
 
 FastKinematics::FastKinematics(const ModelDescription& model) {
   numCoordinates_ = static_cast<int>(model.coordinates.size());
-  bodyTransforms_.assign(model.bodies.size(), SimTK::Transform());
+  bodyPoses_.assign(model.bodies.size(), fast::Transform());
   bodyCoordinates_.assign(model.bodies.size(), {});
   bodyJoint_.assign(model.bodies.size(), -1);
-  angular_.assign(numCoordinates_, SimTK::Vec3(0));
-  linear_.assign(numCoordinates_, SimTK::Vec3(0));
+  angular_.assign(numCoordinates_, fast::Vec3());
+  linear_.assign(numCoordinates_, fast::Vec3());
   coordinateJoint_.assign(numCoordinates_, -1);
   coordinateSlot_.assign(numCoordinates_, -1);
   qWork_.assign(numCoordinates_, 0.0);
@@ -67,7 +67,7 @@ FastKinematics::FastKinematics(const ModelDescription& model) {
   for (size_t b = 0; b < nj; ++b)
     for (int a = joints_[b].parentJoint; a >= 0; a = joints_[a].parentJoint)
       jointInboard_[a * nj + b] = 1;
-  jointOrigins_.assign(nj, SimTK::Vec3(0));
+  jointOrigins_.assign(nj, fast::Vec3());
   jointAngular2_.assign(nj, {});
   jointLinear2_.assign(nj, {});
 }
@@ -90,8 +90,8 @@ void FastKinematics::addJoint(const ModelDescription& model, int jointIndex, boo
   // inboard body.
   const FrameRef& inFrame = reversed ? j.childFrame : j.parentFrame;
   const FrameRef& outFrame = reversed ? j.parentFrame : j.childFrame;
-  joint.X_inF = inFrame.X_BF;
-  joint.X_Mout = ~outFrame.X_BF;
+  joint.X_inF = fast::Transform(inFrame.X_BF);
+  joint.X_Mout = fast::inverse(fast::Transform(outFrame.X_BF));
   joint.coordinates = j.coordinates;
   if (joint.coordinates.size() > 6)
     throw Error(formatLocation(model.sourcePath, j.xmlLine) + ": the joint '" + j.name +
@@ -107,7 +107,8 @@ void FastKinematics::addJoint(const ModelDescription& model, int jointIndex, boo
       for (int k = 0; k < 6; ++k) {
         const TransformAxisDescription& d = j.spatialTransform[k];
         Axis& a = joint.axes[k];
-        a.direction = SimTK::UnitVec3(d.axis);
+        const SimTK::UnitVec3 unit(d.axis);
+        a.direction = fast::Vec3(unit[0], unit[1], unit[2]);
         if (!d.function) continue;
         if (d.function->getTypeName() == "Constant") {
           a.offset = d.function->calcValue(nullptr);
@@ -147,14 +148,16 @@ void FastKinematics::addJoint(const ModelDescription& model, int jointIndex, boo
 }
 
 void FastKinematics::calcJointTransform(const Joint& joint, const double* q, int order,
-                                        SimTK::Transform& X_FM, JointRates& jr) const {
+                                        fast::Transform& X_FM, JointRates& jr) const {
   const int n = static_cast<int>(joint.coordinates.size());
   if (order >= 1)
-    for (int k = 0; k < n; ++k) jr.w[k] = jr.v[k] = SimTK::Vec3(0);
+    for (int k = 0; k < n; ++k) jr.w[k] = jr.v[k] = fast::Vec3();
   if (order >= 2)
-    for (int k = 0; k < 6 * n; ++k) jr.dw[k] = jr.dv[k] = SimTK::Vec3(0);
-  SimTK::Rotation R;  // identity
-  SimTK::Vec3 p(0);
+    for (int k = 0; k < n; ++k)
+      for (int l = 0; l < n; ++l) jr.dw[6 * k + l] = jr.dv[6 * k + l] = fast::Vec3();
+  fast::Mat33 R;  // identity
+  bool rotated = false;
+  fast::Vec3 p;
   double args[6];
   double ds[6];       // ∂s/∂q per slot
   double dds[36];     // ∂²s/∂q∂q per slot pair
@@ -163,7 +166,11 @@ void FastKinematics::calcJointTransform(const Joint& joint, const double* q, int
     if (!a.used) continue;
     double s;
     if (order >= 1) std::fill(ds, ds + n, 0.0);
-    if (order >= 2) std::fill(dds, dds + 6 * n, 0.0);
+    bool curved = false;  // any second derivative of s
+    if (order >= 2 && !a.linear) {
+      std::fill(dds, dds + 6 * n, 0.0);
+      curved = true;
+    }
     if (a.linear) {
       s = a.offset + (a.linearCoordinate >= 0 ? a.slope * q[a.linearCoordinate] : 0.0);
       if (order >= 1 && a.linearSlot >= 0) ds[a.linearSlot] = a.slope;
@@ -183,37 +190,42 @@ void FastKinematics::calcJointTransform(const Joint& joint, const double* q, int
     if (i < 3) {
       // ω in F gains ṡ times the axis as carried by the earlier rotations;
       // that carried axis turns with the earlier axes' rates (w so far).
-      const SimTK::Vec3 carried = R * a.direction;
+      const fast::Vec3 carried = rotated ? R * a.direction : a.direction;
       if (order >= 2) {
         for (int k = 0; k < n; ++k) {
-          for (int l = 0; l < n; ++l) {
-            SimTK::Vec3& d = jr.dw[6 * k + l];
-            if (ds[k] != 0) d += ds[k] * SimTK::cross(jr.w[l], carried);
-            if (dds[6 * k + l] != 0) d += dds[6 * k + l] * carried;
-          }
+          if (ds[k] != 0)
+            for (int l = 0; l < n; ++l)
+              if (!fast::isZero(jr.w[l])) jr.dw[6 * k + l] += ds[k] * fast::cross(jr.w[l], carried);
+          if (curved)
+            for (int l = 0; l < n; ++l)
+              if (dds[6 * k + l] != 0) jr.dw[6 * k + l] += dds[6 * k + l] * carried;
         }
       }
       if (order >= 1)
         for (int k = 0; k < n; ++k)
           if (ds[k] != 0) jr.w[k] += ds[k] * carried;
-      if (s != 0) R = R * SimTK::Rotation(s, a.direction);
+      if (s != 0) {
+        R = rotated ? R * fast::rotationAbout(a.direction, s) : fast::rotationAbout(a.direction, s);
+        rotated = true;
+      }
     } else {
       // Translations are along fixed axes of F.
-      const SimTK::Vec3 axis(a.direction);
+      const fast::Vec3& axis = a.direction;
       p += s * axis;
       if (order >= 1)
         for (int k = 0; k < n; ++k)
           if (ds[k] != 0) jr.v[k] += ds[k] * axis;
-      if (order >= 2)
-        for (int k = 0; k < 6 * n; ++k)
-          if (dds[k] != 0) jr.dv[k] += dds[k] * axis;
+      if (curved)
+        for (int k = 0; k < n; ++k)
+          for (int l = 0; l < n; ++l)
+            if (dds[6 * k + l] != 0) jr.dv[6 * k + l] += dds[6 * k + l] * axis;
     }
   }
-  X_FM = SimTK::Transform(R, p);
+  X_FM = fast::Transform(R, p);
 }
 
 void FastKinematics::calcMobilizerTransform(const Joint& joint, const double* q, int order,
-                                            SimTK::Transform& X, JointRates& jr) {
+                                            fast::Transform& X, JointRates& jr) {
   if (!joint.reversed) {
     calcJointTransform(joint, q, order, X, jr);
     return;
@@ -221,22 +233,22 @@ void FastKinematics::calcMobilizerTransform(const Joint& joint, const double* q,
   // The mobilizer runs from the joint's child to its parent: X = X_FM⁻¹. Its
   // rates follow from d(Rᵀ) = -[Rᵀω]× Rᵀ and d(-Rᵀp) = Rᵀ(ω×p - v).
   const int n = static_cast<int>(joint.coordinates.size());
-  SimTK::Transform X_FM;
+  fast::Transform X_FM;
   calcJointTransform(joint, q, order >= 1 ? 1 : 0, X_FM, jr);
-  const SimTK::Rotation Rt = ~X_FM.R();
   for (int k = 0; order >= 1 && k < n; ++k) {
-    const SimTK::Vec3 wk = jr.w[k];
-    jr.w[k] = -(Rt * wk);
-    jr.v[k] = Rt * (SimTK::cross(wk, X_FM.p()) - jr.v[k]);
+    const fast::Vec3 wk = jr.w[k];
+    jr.w[k] = -fast::multiplyTransposed(X_FM.R, wk);
+    jr.v[k] = fast::multiplyTransposed(X_FM.R, fast::cross(wk, X_FM.p) - jr.v[k]);
   }
-  X = SimTK::Transform(~X_FM);
+  X = fast::inverse(X_FM);
   if (order < 2) return;
   // Second derivatives of the inverse by central differences of its rates
   // (reversed joints are rare; accurate to ~1e-9, ample for a Hessian).
   const double h = 1e-5;
   std::copy(q, q + numCoordinates_, qWork_.begin());
-  JointRates plus, minus;
-  SimTK::Transform unused;
+  JointRates& plus = ratesPlus_;
+  JointRates& minus = ratesMinus_;
+  fast::Transform unused;
   for (int l = 0; l < n; ++l) {
     const int c = joint.coordinates[l];
     qWork_[c] = q[c] + h;
@@ -245,66 +257,68 @@ void FastKinematics::calcMobilizerTransform(const Joint& joint, const double* q,
     calcMobilizerTransform(joint, qWork_.data(), 1, unused, minus);
     qWork_[c] = q[c];
     for (int k = 0; k < n; ++k) {
-      jr.dw[6 * k + l] = (plus.w[k] - minus.w[k]) / (2 * h);
-      jr.dv[6 * k + l] = (plus.v[k] - minus.v[k]) / (2 * h);
+      jr.dw[6 * k + l] = (0.5 / h) * (plus.w[k] - minus.w[k]);
+      jr.dv[6 * k + l] = (0.5 / h) * (plus.v[k] - minus.v[k]);
     }
   }
 }
 
 void FastKinematics::calcPose(const double* q, int order) {
-  bodyTransforms_[0] = SimTK::Transform();
-  JointRates jr;
+  bodyPoses_[0] = fast::Transform();
+  JointRates& jr = rates_;
   for (size_t j = 0; j < joints_.size(); ++j) {
     const Joint& joint = joints_[j];
-    SimTK::Transform X_FM;
+    fast::Transform X_FM;
     calcMobilizerTransform(joint, q, order, X_FM, jr);
     const int n = static_cast<int>(joint.coordinates.size());
-    const SimTK::Transform X_GF = bodyTransforms_[joint.inboardBody] * joint.X_inF;
-    const SimTK::Transform X_GM = X_GF * X_FM;
-    bodyTransforms_[joint.outboardBody] = X_GM * joint.X_Mout;
-    jointOrigins_[j] = X_GM.p();
+    const fast::Transform X_GF = bodyPoses_[joint.inboardBody] * joint.X_inF;
+    const fast::Transform X_GM = X_GF * X_FM;
+    bodyPoses_[joint.outboardBody] = X_GM * joint.X_Mout;
+    jointOrigins_[j] = X_GM.p;
     if (order < 1) continue;
-    const SimTK::Rotation& R_GF = X_GF.R();
+    const fast::Mat33& R_GF = X_GF.R;
     for (int k = 0; k < n; ++k) {
       const int c = joint.coordinates[k];
-      const SimTK::Vec3 wG = R_GF * jr.w[k];
+      const fast::Vec3 wG = R_GF * jr.w[k];
       // v is the rate of M's origin; referred to ground's origin it becomes
       // v0 = v - ω × o_M, so that ∂x/∂q = v0 + ω × x for any point x.
       angular_[c] = wG;
-      linear_[c] = R_GF * jr.v[k] - SimTK::cross(wG, X_GM.p());
+      linear_[c] = R_GF * jr.v[k] - fast::cross(wG, X_GM.p);
     }
     if (order < 2) continue;
-    for (int k = 0; k < 6 * n; ++k) {
-      if (k % 6 >= n) continue;
-      jointAngular2_[j][k] = R_GF * jr.dw[k];
-      jointLinear2_[j][k] = R_GF * jr.dv[k];
+    for (int k = 0; k < n; ++k) {
+      for (int l = 0; l < n; ++l) {
+        const fast::Vec3& dw = jr.dw[6 * k + l];
+        const fast::Vec3& dv = jr.dv[6 * k + l];
+        jointAngular2_[j][6 * k + l] = fast::isZero(dw) ? dw : R_GF * dw;
+        jointLinear2_[j][6 * k + l] = fast::isZero(dv) ? dv : R_GF * dv;
+      }
     }
   }
 }
 
-SimTK::Vec3 FastKinematics::calcStationSecondDerivative(int c, int d,
-                                                        const SimTK::Vec3& x) const {
+fast::Vec3 FastKinematics::calcStationSecondDerivative(int c, int d, const fast::Vec3& x) const {
   const int jc = coordinateJoint_[c], jd = coordinateJoint_[d];
   if (jc == jd) {
-    const SimTK::Vec3 r = x - jointOrigins_[jc];
-    return SimTK::cross(getJointAngularSecondDerivative(c, d), r) +
-           SimTK::cross(angular_[c], SimTK::cross(angular_[d], r)) +
+    const fast::Vec3 r = x - jointOrigins_[jc];
+    return fast::cross(getJointAngularSecondDerivative(c, d), r) +
+           fast::cross(angular_[c], fast::cross(angular_[d], r)) +
            getJointLinearSecondDerivative(c, d);
   }
-  if (isJointInboardOf(jc, jd)) return SimTK::cross(angular_[c], calcStationDerivative(d, x));
-  if (isJointInboardOf(jd, jc)) return SimTK::cross(angular_[d], calcStationDerivative(c, x));
-  return SimTK::Vec3(0);
+  if (isJointInboardOf(jc, jd)) return fast::cross(angular_[c], calcStationDerivative(d, x));
+  if (isJointInboardOf(jd, jc)) return fast::cross(angular_[d], calcStationDerivative(c, x));
+  return fast::Vec3();
 }
 
 void FastKinematics::calcStationJacobian(int body, const SimTK::Vec3& stationInBody,
                                          double* dxdq) const {
   std::fill(dxdq, dxdq + 3 * numCoordinates_, 0.0);
-  const SimTK::Vec3 x = findStationLocation(body, stationInBody);
+  const fast::Vec3 x = findStationLocation(body, fast::Vec3(stationInBody));
   for (int c : bodyCoordinates_[body]) {
-    const SimTK::Vec3 d = calcStationDerivative(c, x);
-    dxdq[3 * c] = d[0];
-    dxdq[3 * c + 1] = d[1];
-    dxdq[3 * c + 2] = d[2];
+    const fast::Vec3 d = calcStationDerivative(c, x);
+    dxdq[3 * c] = d.x;
+    dxdq[3 * c + 1] = d.y;
+    dxdq[3 * c + 2] = d.z;
   }
 }
 

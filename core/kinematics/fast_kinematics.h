@@ -12,7 +12,9 @@
 // OpenSim sets them. tests/core/kinematics/fast_kinematics_test.cpp checks it
 // against Simbody (positions and Jacobians, 1e-12) so the two cannot drift.
 //
-// Not thread-safe: an evaluator holds its last pose. Use one per thread.
+// Hot-loop accessors use the plain types of fast_math.h; the SimTK-typed ones
+// convert. Not thread-safe: an evaluator holds its last pose. Use one per
+// thread.
 #pragma once
 
 #include <array>
@@ -21,6 +23,7 @@
 #include <SimTKcommon.h>
 
 #include "core/functions/function.h"
+#include "core/kinematics/fast_math.h"
 #include "core/model/model_description.h"
 
 namespace kinesim {
@@ -31,7 +34,7 @@ class FastKinematics {
   // tree rooted at ground.
   explicit FastKinematics(const ModelDescription& model);
 
-  int getNumBodies() const { return static_cast<int>(bodyTransforms_.size()); }
+  int getNumBodies() const { return static_cast<int>(bodyPoses_.size()); }
   int getNumCoordinates() const { return numCoordinates_; }
 
   // Poses the model at q (getNumCoordinates() values, model coordinate order).
@@ -42,18 +45,22 @@ class FastKinematics {
   void calcPose(const double* q, int derivativeOrder);
   void calcPose(const double* q, bool withDerivatives) { calcPose(q, withDerivatives ? 1 : 0); }
 
-  const SimTK::Transform& getBodyTransform(int body) const { return bodyTransforms_[body]; }
+  SimTK::Transform getBodyTransform(int body) const { return bodyPoses_[body].toSimTK(); }
+  const fast::Transform& getBodyPose(int body) const { return bodyPoses_[body]; }
   SimTK::Vec3 findStationLocation(int body, const SimTK::Vec3& stationInBody) const {
-    return bodyTransforms_[body] * stationInBody;
+    return (bodyPoses_[body] * fast::Vec3(stationInBody)).toSimTK();
+  }
+  fast::Vec3 findStationLocation(int body, const fast::Vec3& stationInBody) const {
+    return bodyPoses_[body] * stationInBody;
   }
 
   // Valid after calcPose(q, 1 or 2).
-  const SimTK::Vec3& getAngularDerivative(int coordinate) const { return angular_[coordinate]; }
-  const SimTK::Vec3& getLinearDerivative(int coordinate) const { return linear_[coordinate]; }
-  // ∂x/∂q_c for a point x in ground fixed on `body`; zero unless the
-  // coordinate moves the body.
-  SimTK::Vec3 calcStationDerivative(int coordinate, const SimTK::Vec3& pointInGround) const {
-    return linear_[coordinate] + SimTK::cross(angular_[coordinate], pointInGround);
+  const fast::Vec3& getAngularDerivative(int coordinate) const { return angular_[coordinate]; }
+  const fast::Vec3& getLinearDerivative(int coordinate) const { return linear_[coordinate]; }
+  // ∂x/∂q_c for a point x in ground fixed on a body the coordinate moves
+  // (zero meaning otherwise).
+  fast::Vec3 calcStationDerivative(int coordinate, const fast::Vec3& pointInGround) const {
+    return linear_[coordinate] + fast::cross(angular_[coordinate], pointInGround);
   }
   // The coordinates that move a body: those of its joint and of every joint
   // between it and ground (tree order, ground side first).
@@ -74,7 +81,10 @@ class FastKinematics {
   //   and P_cd the rate of change of M's origin velocity (joint-local, from
   //   the axis functions' first and second derivatives);
   // - otherwise 0.
-  SimTK::Vec3 calcStationSecondDerivative(int c, int d, const SimTK::Vec3& pointInGround) const;
+  fast::Vec3 calcStationSecondDerivative(int c, int d, const fast::Vec3& pointInGround) const;
+  SimTK::Vec3 calcStationSecondDerivative(int c, int d, const SimTK::Vec3& pointInGround) const {
+    return calcStationSecondDerivative(c, d, fast::Vec3(pointInGround)).toSimTK();
+  }
 
   // The joint tree, for callers that aggregate over it (IK's Hessian).
   int getNumJoints() const { return static_cast<int>(joints_.size()); }
@@ -87,12 +97,12 @@ class FastKinematics {
   int getCoordinateJoint(int coordinate) const { return coordinateJoint_[coordinate]; }
   int getCoordinateSlot(int coordinate) const { return coordinateSlot_[coordinate]; }
   // o_J: the origin of the joint's M frame in ground (after calcPose).
-  const SimTK::Vec3& getJointOrigin(int joint) const { return jointOrigins_[joint]; }
+  const fast::Vec3& getJointOrigin(int joint) const { return jointOrigins_[joint]; }
   // A_cd and P_cd above for two coordinates of one joint (in ground).
-  const SimTK::Vec3& getJointAngularSecondDerivative(int c, int d) const {
+  const fast::Vec3& getJointAngularSecondDerivative(int c, int d) const {
     return jointAngular2_[coordinateJoint_[c]][6 * coordinateSlot_[c] + coordinateSlot_[d]];
   }
-  const SimTK::Vec3& getJointLinearSecondDerivative(int c, int d) const {
+  const fast::Vec3& getJointLinearSecondDerivative(int c, int d) const {
     return jointLinear2_[coordinateJoint_[c]][6 * coordinateSlot_[c] + coordinateSlot_[d]];
   }
   // True if joint a lies between joint b and ground (a != b).
@@ -103,7 +113,7 @@ class FastKinematics {
   // function of one coordinate (every fixed-layout joint and most
   // CustomJoint axes), or s = f(args) for any other function.
   struct Axis {
-    SimTK::UnitVec3 direction{1, 0, 0};
+    fast::Vec3 direction{1, 0, 0};  // unit
     bool used = false;  // false: s is always 0
     bool linear = true;
     int linearCoordinate = -1;  // model index; -1 with linear: constant offset
@@ -119,8 +129,8 @@ class FastKinematics {
     int inboardBody = 0;
     int outboardBody = 0;
     bool reversed = false;
-    SimTK::Transform X_inF;      // mobilizer F frame in the inboard body
-    SimTK::Transform X_Mout;     // outboard body in the mobilizer M frame (X_BM⁻¹)
+    fast::Transform X_inF;       // mobilizer F frame in the inboard body
+    fast::Transform X_Mout;      // outboard body in the mobilizer M frame (X_BM⁻¹)
     std::array<Axis, 6> axes;    // rotation1..3, translation1..3
     std::vector<int> coordinates;  // model indices, mobilizer order (slots)
   };
@@ -129,33 +139,34 @@ class FastKinematics {
   // M-origin velocity columns v, and (order 2) their derivatives
   // dw[6k+l] = ∂w_k/∂q_l, dv[6k+l] = ∂v_k/∂q_l.
   struct JointRates {
-    SimTK::Vec3 w[6], v[6];
-    SimTK::Vec3 dw[36], dv[36];
+    fast::Vec3 w[6], v[6];
+    fast::Vec3 dw[36], dv[36];
   };
 
   void addJoint(const ModelDescription& model, int jointIndex, bool reversed, int inboard,
                 int outboard);
   // X_FM(q) of the joint as defined (not reversed) and its rates up to the
   // given order.
-  void calcJointTransform(const Joint& joint, const double* q, int order, SimTK::Transform& X_FM,
+  void calcJointTransform(const Joint& joint, const double* q, int order, fast::Transform& X_FM,
                           JointRates& rates) const;
   // The mobilizer's transform (inverted for a reversed joint) and rates.
-  void calcMobilizerTransform(const Joint& joint, const double* q, int order,
-                              SimTK::Transform& X, JointRates& rates);
+  void calcMobilizerTransform(const Joint& joint, const double* q, int order, fast::Transform& X,
+                              JointRates& rates);
 
   int numCoordinates_ = 0;
   std::vector<Joint> joints_;  // tree order
-  std::vector<SimTK::Transform> bodyTransforms_;
+  std::vector<fast::Transform> bodyPoses_;
   std::vector<std::vector<int>> bodyCoordinates_;
-  std::vector<SimTK::Vec3> angular_;
-  std::vector<SimTK::Vec3> linear_;
+  std::vector<fast::Vec3> angular_;
+  std::vector<fast::Vec3> linear_;
   std::vector<int> bodyJoint_;
   std::vector<int> coordinateJoint_;
   std::vector<int> coordinateSlot_;
   std::vector<char> jointInboard_;  // joints x joints
-  std::vector<SimTK::Vec3> jointOrigins_;
-  std::vector<std::array<SimTK::Vec3, 36>> jointAngular2_;
-  std::vector<std::array<SimTK::Vec3, 36>> jointLinear2_;
+  std::vector<fast::Vec3> jointOrigins_;
+  std::vector<std::array<fast::Vec3, 36>> jointAngular2_;
+  std::vector<std::array<fast::Vec3, 36>> jointLinear2_;
+  JointRates rates_, ratesPlus_, ratesMinus_;  // workspace
   std::vector<double> qWork_;  // finite differences of reversed joints
 };
 

@@ -114,6 +114,11 @@ double calcPathLengtheningSpeed(const Model& model, const SimTK::State& s,
 double calcPathLengtheningSpeed(const Model& model, const SimTK::State& s,
                                 const GeometryPathDescription& path, PathWorkspace& ws) {
   calcActivePathPoints(model, s, path, ws);
+  return calcComputedPathLengtheningSpeed(model, s, path, ws);
+}
+
+double calcComputedPathLengtheningSpeed(const Model& model, const SimTK::State& s,
+                                        const GeometryPathDescription& path, PathWorkspace& ws) {
   const std::vector<ActivePathPoint>& pts = ws.points;
   std::vector<SimTK::Vec3>& vel = ws.velocities;
   vel.resize(pts.size());
@@ -156,6 +161,13 @@ void addInPathForces(const Model& model, const SimTK::State& s, const GeometryPa
                      double tension, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                      SimTK::Vector& mobilityForces, PathWorkspace& ws) {
   calcActivePathPoints(model, s, path, ws);
+  addInComputedPathForces(model, s, path, tension, bodyForces, mobilityForces, ws);
+}
+
+void addInComputedPathForces(const Model& model, const SimTK::State& s,
+                             const GeometryPathDescription& path, double tension,
+                             SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                             SimTK::Vector& mobilityForces, const PathWorkspace& ws) {
   const std::vector<ActivePathPoint>& pts = ws.points;
   const SimTK::SimbodyMatterSubsystem& matter = model.getMatter();
   // A moving point pulled by force F (in ground) also pushes on its

@@ -90,6 +90,12 @@ double calcPathLengtheningSpeed(const Model& model, const SimTK::State& s,
 double calcPathLengtheningSpeed(const Model& model, const SimTK::State& s,
                                 const GeometryPathDescription& path, PathWorkspace& ws);
 
+// The same from the points last computed into `ws` by calcActivePathPoints
+// at this state (Velocity stage): a caller that needs the length, the speed
+// and the forces at one state computes the path (and its wraps) once.
+double calcComputedPathLengtheningSpeed(const Model& model, const SimTK::State& s,
+                                        const GeometryPathDescription& path, PathWorkspace& ws);
+
 // Adds the forces of a tension along the path: point forces at each change
 // of body (into bodyForces, one entry per mobilized body; tangent points
 // pass them to the wrap object's body) and, for moving points, generalized
@@ -100,6 +106,11 @@ void addInPathForces(const Model& model, const SimTK::State& s, const GeometryPa
 void addInPathForces(const Model& model, const SimTK::State& s, const GeometryPathDescription& path,
                      double tension, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                      SimTK::Vector& mobilityForces, PathWorkspace& ws);
+// The same from the points last computed into `ws` at this state.
+void addInComputedPathForces(const Model& model, const SimTK::State& s,
+                             const GeometryPathDescription& path, double tension,
+                             SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                             SimTK::Vector& mobilityForces, const PathWorkspace& ws);
 
 // How the coordinates move when `coordinate` moves at unit speed while every
 // enforced constraint holds (couplers followed, locked and prescribed

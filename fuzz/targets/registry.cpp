@@ -20,6 +20,10 @@ const std::vector<Target>& getTargets() {
     {"id_setup", runIDSetup},
     {"external_loads", runExternalLoads},
 #endif
+#if HAVE_KINESIM_TOOL_FORWARD
+    {"fd_setup", runFDSetup},
+    {"control_set", runControlSet},
+#endif
   };
   return targets;
 }

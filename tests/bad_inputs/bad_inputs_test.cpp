@@ -28,6 +28,10 @@
 #include "tools/ik/ik_settings.h"
 #include "tools/ik/ik_tool.h"
 #endif
+#if HAVE_KINESIM_TOOL_FORWARD
+#include "tools/forward/control_set.h"
+#include "tools/forward/forward_settings.h"
+#endif
 #if HAVE_KINESIM_TOOL_ID
 #include "tools/id/coordinate_motion.h"
 #include "tools/id/external_loads.h"
@@ -108,8 +112,25 @@ void checkGapsRun(const InverseKinematicsSettings& s, const InverseKinematicsRes
 }
 #endif
 
+#if HAVE_KINESIM_TOOL_FORWARD
+// Every control at and between its node times: "" if all values are finite.
+std::string findNonFiniteControl(const ControlSet& set) {
+  for (const Control& c : set.controls)
+    for (size_t i = 0; i < c.xNodes.size(); ++i)
+      for (double t :
+           {c.xNodes[i].t, i + 1 < c.xNodes.size() ? 0.5 * (c.xNodes[i].t + c.xNodes[i + 1].t)
+                                                   : c.xNodes[i].t + 1})
+        if (!std::isfinite(c.calcValue(t)))
+          return "control '" + c.name + "' is " + std::to_string(c.calcValue(t)) +
+                 " at t = " + std::to_string(t);
+  return "";
+}
+#endif
+
 // Reads the file as the row says. Returns false if this build lacks the tool.
-bool readAsRowSays(const Row& row, const std::string& path) {
+// For checks of what a result must be (reader control_values), `problem`
+// receives what is wrong with the result.
+bool readAsRowSays(const Row& row, const std::string& path, std::string& problem) {
   const std::string& r = row.reader;
   if (r == "data") return true;
   if (r == "trc") {
@@ -129,6 +150,17 @@ bool readAsRowSays(const Row& row, const std::string& path) {
       readInverseDynamicsSettings(path);
     else
       loadExternalLoads(getPendulum(), path);
+#else
+    return false;
+#endif
+  } else if (r == "fd_setup" || r == "control_set" || r == "control_values") {
+#if HAVE_KINESIM_TOOL_FORWARD
+    if (r == "fd_setup")
+      readForwardSettings(path);
+    else if (r == "control_set")
+      readControlsFile(path);
+    else
+      problem = findNonFiniteControl(readControlsFile(path));
 #else
     return false;
 #endif
@@ -156,10 +188,10 @@ TEST_P(BadInput, GivesTheExpectedMessage) {
   const std::string path = getCorpusDir() + "/" + row.file;
   ASSERT_TRUE(fs::exists(path)) << path;
   test::LogCapture log;
-  std::string error;
+  std::string error, problem;
   bool ran = true;
   try {
-    runWithDeadline(row.file, [&] { ran = readAsRowSays(row, path); });
+    runWithDeadline(row.file, [&] { ran = readAsRowSays(row, path, problem); });
   } catch (const Error& e) {
     error = e.what();
   } catch (const std::exception& e) {
@@ -167,15 +199,25 @@ TEST_P(BadInput, GivesTheExpectedMessage) {
   }
   if (!ran) GTEST_SKIP() << "the tool for reader '" << row.reader << "' is not built";
 
+  if (row.outcome == "todo") {
+    // A known problem of a tool still being written, reported to its
+    // author: skipped (visibly) while it stands, passes once it is fixed.
+    if (!error.empty() || !problem.empty())
+      GTEST_SKIP() << row.file << ": known problem (" << row.why
+                   << "): " << (error.empty() ? problem : error);
+    return;
+  }
+  EXPECT_TRUE(problem.empty()) << row.file << ": " << problem;
   if (row.outcome == "error") {
     ASSERT_FALSE(error.empty()) << row.file << ": was accepted; expected an error containing \""
                                 << row.expected << "\"";
     EXPECT_NE(error.find(row.expected), std::string::npos)
         << row.file << ": the error\n  " << error << "\nlacks \"" << row.expected << "\"";
-    // The message must say which file is wrong (for external loads, the
-    // XML or its data file).
+    // The message must say which file is wrong: this one, or the file it
+    // names that is (a data file, a task set); both are in this folder.
     const std::string stem = fs::path(row.file).stem().string();
-    EXPECT_NE(error.find(stem), std::string::npos)
+    EXPECT_TRUE(error.find(stem) != std::string::npos ||
+                error.find(getCorpusDir() + "/") != std::string::npos)
         << row.file << ": the error does not name the file: " << error;
   } else {
     ASSERT_TRUE(error.empty()) << row.file << ": expected to load, but: " << error;

@@ -110,7 +110,7 @@ void TreeDynamics::evaluateAxis(const Axis& axis, const double* q, const double*
     return;
   }
   if (!axis.function) return;
-  double x[6];
+  double x[6] = {0, 0, 0, 0, 0, 0};
   const int na = axis.numArguments;
   for (int k = 0; k < na; ++k) x[k] = q[axis.arguments[k]];
   s = axis.function->calcValue(x);

@@ -2,9 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
-static bool ikTrace = std::getenv("IKTRACE") != nullptr;  // DEBUG
 
 namespace kinesim {
 
@@ -81,6 +78,7 @@ void BoundedLeastSquares::reserve(int n, int m) {
   grow(rhs_, n);
   grow(held_, n);
   if (free_.size() < static_cast<size_t>(n)) free_.resize(n);
+  if (nonzero_.size() < static_cast<size_t>(n)) nonzero_.resize(n);
 }
 
 bool BoundedLeastSquares::calcStep(int n, const double* H, double lambda, const double* x,
@@ -158,15 +156,21 @@ LeastSquaresReport BoundedLeastSquares::solve(LeastSquaresProblem& problem, doub
     std::fill(g_.begin(), g_.begin() + n, 0.0);
     double* HGN = HGaussNewton_.data();
     std::fill(HGN, HGN + static_cast<size_t>(n) * n, 0.0);
+    // IK Jacobian rows are sparse (a marker depends only on the joints
+    // between its body and ground): accumulate over each row's nonzeros.
+    int* nonzero = nonzero_.data();
     for (int k = 0; k < m; ++k) {
       const double* row = &J_[static_cast<size_t>(k) * n];
+      int nnz = 0;
+      for (int i = 0; i < n; ++i)
+        if (row[i] != 0) nonzero[nnz++] = i;
       const double rk = r_[k];
-      for (int i = 0; i < n; ++i) {
+      for (int a = 0; a < nnz; ++a) {
+        const int i = nonzero[a];
         const double ji = row[i];
-        if (ji == 0) continue;
         g_[i] += ji * rk;
         double* Hi = HGN + static_cast<size_t>(i) * n;
-        for (int j = i; j < n; ++j) Hi[j] += ji * row[j];
+        for (int b = a; b < nnz; ++b) Hi[nonzero[b]] += ji * row[nonzero[b]];
       }
     }
     for (int i = 0; i < n; ++i)
@@ -232,12 +236,18 @@ LeastSquaresReport BoundedLeastSquares::solve(LeastSquaresProblem& problem, doub
         dHd += d_[i] * s;
       }
       const double predicted = -(gd + 0.5 * dHd);
+      if (predicted <= options_.relativeDecreaseTolerance * f && predicted >= 0 && useNewton) {
+        // The Newton step would change the objective below its rounding:
+        // x is a minimum to working precision; no need to evaluate there.
+        report.converged = true;
+        done = true;
+        break;
+      }
       const bool negligible = predicted <= options_.relativeDecreaseTolerance * f;
 
       problem.calcResiduals(xTrial_.data(), rTrial_.data(), JTrial_.data());
       ++report.evaluations;
       const double fTrial = calcHalfSquaredNorm(rTrial_.data(), m);
-      if (ikTrace) std::printf("  it %d N%d lambda %.1e step %.2e pred %.3e actual %.3e f %.15e proj %d neg %d\n", report.iterations, (int)useNewton, lambda, stepMax, predicted, f - fTrial, f, onFace, negligible);
       if (fTrial < f || (negligible && fTrial <= f)) {
         const double rho = predicted > 0 ? (f - fTrial) / predicted : 1.0;
         if (!newton && f - fTrial < kNewtonSwitchDecrease * f) newton = true;

@@ -87,7 +87,7 @@ class BoundedLeastSquares {
   LeastSquaresOptions options_;
   std::vector<double> r_, J_, rTrial_, JTrial_;
   std::vector<double> xTrial_, g_, HGaussNewton_, HNewton_, D_, A_, d_, rhs_, held_;
-  std::vector<int> free_;
+  std::vector<int> free_, nonzero_;
 };
 
 }  // namespace kinesim

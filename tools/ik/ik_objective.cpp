@@ -20,13 +20,15 @@ InverseKinematicsObjective::InverseKinematicsObjective(const Model& model,
   eliminate_ = std::isinf(problem_.constraintWeight);
   buildVariables(model);
   const int nm = static_cast<int>(problem_.markers.size());
-  observed_.assign(nm, SimTK::Vec3(SimTK::NaN));
+  observed_.assign(nm, fast::Vec3());
+  isObserved_.assign(nm, false);
+  for (const IKMarkerGoal& g : problem_.markers) stations_.push_back(fast::Vec3(g.stationInBody));
   markerScale_.assign(nm, 0.0);
   references_.assign(problem_.coordinateGoals.size(), 0.0);
-  markerForce_.assign(nm, SimTK::Vec3(0));
-  markerPoint_.assign(nm, SimTK::Vec3(0));
-  subtreeForce_.assign(kinematics_.getNumJoints(), SimTK::Vec3(0));
-  subtreeMoment_.assign(kinematics_.getNumJoints(), SimTK::Mat33(0));
+  markerForce_.assign(nm, fast::Vec3());
+  markerPoint_.assign(nm, fast::Vec3());
+  subtreeForce_.assign(kinematics_.getNumJoints(), fast::Vec3());
+  subtreeMoment_.assign(kinematics_.getNumJoints(), fast::Mat33::zero());
   const size_t nc = roles_.size(), nv = getNumVariables();
   hessianQ_.assign(nc * nc, 0.0);
   gradientQ_.assign(nc, 0.0);
@@ -147,14 +149,15 @@ void InverseKinematicsObjective::setFrame(double time, double prescribedTime,
   double total = 0;
   numObserved_ = 0;
   for (int k = 0; k < nm; ++k) {
-    observed_[k] = observed[k];
-    if (!observed_[k].isFinite()) continue;
+    isObserved_[k] = observed[k].isFinite();
+    observed_[k] = isObserved_[k] ? fast::Vec3(observed[k]) : fast::Vec3();
+    if (!isObserved_[k]) continue;
     ++numObserved_;
     total += problem_.markers[k].weight;
   }
   for (int k = 0; k < nm; ++k) {
     const double w = problem_.markers[k].weight;
-    markerScale_[k] = observed_[k].isFinite() && w > 0 && total > 0 ? std::sqrt(w / total) : 0.0;
+    markerScale_[k] = isObserved_[k] && w > 0 && total > 0 ? std::sqrt(w / total) : 0.0;
   }
   for (size_t j = 0; j < references_.size(); ++j)
     references_[j] = problem_.coordinateGoals[j].reference->calcValue(time);
@@ -244,7 +247,9 @@ int InverseKinematicsObjective::addConstraintRows(const double* q, double* r, do
 void InverseKinematicsObjective::calcResiduals(const double* x, double* r, double* J) {
   calcCoordinates(x, J != nullptr);
   const double* q = q_.data();
-  kinematics_.calcPose(q, J != nullptr);
+  // With a Jacobian, also the second-derivative data addSecondOrderTerm
+  // needs at this point (cheap next to the pose itself).
+  kinematics_.calcPose(q, J ? 2 : 0);
   const int nv = getNumVariables();
   if (J) std::fill(J, J + static_cast<size_t>(numResiduals_) * nv, 0.0);
   int i = 0;
@@ -253,30 +258,30 @@ void InverseKinematicsObjective::calcResiduals(const double* x, double* r, doubl
     const double s = markerScale_[k];
     if (s == 0) {
       r[i] = r[i + 1] = r[i + 2] = 0;
-      markerForce_[k] = SimTK::Vec3(0);
+      markerForce_[k] = fast::Vec3();
       continue;
     }
     const IKMarkerGoal& g = problem_.markers[k];
-    const SimTK::Vec3 p = kinematics_.findStationLocation(g.body, g.stationInBody);
-    const SimTK::Vec3 e = p - observed_[k];
+    const fast::Vec3 p = kinematics_.findStationLocation(g.body, stations_[k]);
+    const fast::Vec3 e = p - observed_[k];
     markerPoint_[k] = p;
     markerForce_[k] = (s * s) * e;
-    r[i] = s * e[0];
-    r[i + 1] = s * e[1];
-    r[i + 2] = s * e[2];
+    r[i] = s * e.x;
+    r[i + 1] = s * e.y;
+    r[i + 2] = s * e.z;
     if (!J) continue;
     double* rows = J + static_cast<size_t>(i) * nv;
     for (int c : kinematics_.getCoordinatesMovingBody(g.body)) {
-      const SimTK::Vec3 d = s * kinematics_.calcStationDerivative(c, p);
+      const fast::Vec3 d = s * kinematics_.calcStationDerivative(c, p);
       const int v = variableIndex_[c];
       if (v >= 0) {  // the common case, without the general path's loop
-        rows[v] += d[0];
-        rows[nv + v] += d[1];
-        rows[2 * nv + v] += d[2];
+        rows[v] += d.x;
+        rows[nv + v] += d.y;
+        rows[2 * nv + v] += d.z;
       } else {
-        addCoordinateDerivative(c, d[0], rows);
-        addCoordinateDerivative(c, d[1], rows + nv);
-        addCoordinateDerivative(c, d[2], rows + 2 * nv);
+        addCoordinateDerivative(c, d.x, rows);
+        addCoordinateDerivative(c, d.y, rows + nv);
+        addCoordinateDerivative(c, d.z, rows + 2 * nv);
       }
     }
   }
@@ -294,20 +299,21 @@ bool InverseKinematicsObjective::addSecondOrderTerm(double* H) {
   const int nc = static_cast<int>(roles_.size());
   const int nv = getNumVariables();
   const int nj = k.getNumJoints();
-  kinematics_.calcPose(q_.data(), 2);
 
   // Per joint, the markers' e and p eᵀ summed over everything outboard.
-  std::fill(subtreeForce_.begin(), subtreeForce_.end(), SimTK::Vec3(0));
-  std::fill(subtreeMoment_.begin(), subtreeMoment_.end(), SimTK::Mat33(0));
+  std::fill(subtreeForce_.begin(), subtreeForce_.end(), fast::Vec3());
+  std::fill(subtreeMoment_.begin(), subtreeMoment_.end(), fast::Mat33::zero());
   for (size_t m = 0; m < problem_.markers.size(); ++m) {
     if (markerScale_[m] == 0) continue;
     const int j = k.getBodyJoint(problem_.markers[m].body);
     if (j < 0) continue;  // on ground: nothing moves it
-    const SimTK::Vec3& e = markerForce_[m];
-    const SimTK::Vec3& p = markerPoint_[m];
+    const fast::Vec3& e = markerForce_[m];
+    const fast::Vec3& p = markerPoint_[m];
     subtreeForce_[j] += e;
+    double* M = subtreeMoment_[j].m;
+    const double pa[3] = {p.x, p.y, p.z}, eb[3] = {e.x, e.y, e.z};
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) subtreeMoment_[j](a, b) += p[a] * e[b];
+      for (int b = 0; b < 3; ++b) M[3 * a + b] += pa[a] * eb[b];
   }
   for (int j = nj - 1; j >= 0; --j) {
     const int parent = k.getJointParent(j);
@@ -324,35 +330,37 @@ bool InverseKinematicsObjective::addSecondOrderTerm(double* H) {
     if (c != d) hessianQ_[d * nc + c] += h;
   };
   for (int j2 = 0; j2 < nj; ++j2) {
-    const SimTK::Vec3& E = subtreeForce_[j2];
-    const SimTK::Mat33& M = subtreeMoment_[j2];
-    if (E == SimTK::Vec3(0) && M == SimTK::Mat33(0)) continue;
+    const fast::Vec3& E = subtreeForce_[j2];
+    const fast::Mat33& M = subtreeMoment_[j2];
+    if (fast::isZero(E) && std::all_of(M.m, M.m + 9, [](double v) { return v == 0; }))
+      continue;  // no observed marker outboard
     const double trM = M(0, 0) + M(1, 1) + M(2, 2);
-    const SimTK::Vec3 xCrossE(M(1, 2) - M(2, 1), M(2, 0) - M(0, 2), M(0, 1) - M(1, 0));
-    const SimTK::Vec3& o = k.getJointOrigin(j2);
+    const fast::Vec3 xCrossE(M(1, 2) - M(2, 1), M(2, 0) - M(0, 2), M(0, 1) - M(1, 0));
+    const fast::Vec3& o = k.getJointOrigin(j2);
     // The same sums about the joint's origin.
-    SimTK::Mat33 Mo = M;
+    fast::Mat33 Mo = M;
+    const double oa[3] = {o.x, o.y, o.z}, Eb[3] = {E.x, E.y, E.z};
     for (int a = 0; a < 3; ++a)
-      for (int b = 0; b < 3; ++b) Mo(a, b) -= o[a] * E[b];
-    const double trMo = trM - SimTK::dot(o, E);
-    const SimTK::Vec3 rCrossE = xCrossE - SimTK::cross(o, E);
+      for (int b = 0; b < 3; ++b) Mo(a, b) -= oa[a] * Eb[b];
+    const double trMo = trM - fast::dot(o, E);
+    const fast::Vec3 rCrossE = xCrossE - fast::cross(o, E);
     const std::vector<int>& coords = k.getJointCoordinates(j2);
     for (size_t sd = 0; sd < coords.size(); ++sd) {
       const int d = coords[sd];
-      const SimTK::Vec3& wd = k.getAngularDerivative(d);
+      const fast::Vec3& wd = k.getAngularDerivative(d);
+      const fast::Vec3 Mowd = Mo * wd;
       for (size_t sc = 0; sc <= sd; ++sc) {
         const int c = coords[sc];
-        const SimTK::Vec3& wc = k.getAngularDerivative(c);
+        const fast::Vec3& wc = k.getAngularDerivative(c);
         add(c, d,
-            SimTK::dot(k.getJointAngularSecondDerivative(c, d), rCrossE) +
-                SimTK::dot(wc, Mo * wd) - SimTK::dot(wc, wd) * trMo +
-                SimTK::dot(k.getJointLinearSecondDerivative(c, d), E));
+            fast::dot(k.getJointAngularSecondDerivative(c, d), rCrossE) + fast::dot(wc, Mowd) -
+                fast::dot(wc, wd) * trMo + fast::dot(k.getJointLinearSecondDerivative(c, d), E));
       }
-      const SimTK::Vec3 u = SimTK::cross(k.getLinearDerivative(d), E) + M * wd;
+      const fast::Vec3 u = fast::cross(k.getLinearDerivative(d), E) + M * wd;
       for (int j1 = k.getJointParent(j2); j1 >= 0; j1 = k.getJointParent(j1)) {
         for (int c : k.getJointCoordinates(j1)) {
-          const SimTK::Vec3& wc = k.getAngularDerivative(c);
-          add(c, d, SimTK::dot(wc, u) - SimTK::dot(wc, wd) * trM);
+          const fast::Vec3& wc = k.getAngularDerivative(c);
+          add(c, d, fast::dot(wc, u) - fast::dot(wc, wd) * trM);
         }
       }
     }
@@ -401,10 +409,10 @@ bool InverseKinematicsObjective::addSecondOrderTerm(double* H) {
   for (int c = 0; c < nc; ++c) {
     if (roles_[c] != Role::Dependent) continue;
     const int j = k.getCoordinateJoint(c);
-    const SimTK::Mat33& M = subtreeMoment_[j];
-    const SimTK::Vec3 xCrossE(M(1, 2) - M(2, 1), M(2, 0) - M(0, 2), M(0, 1) - M(1, 0));
-    gradientQ_[c] = SimTK::dot(k.getLinearDerivative(c), subtreeForce_[j]) +
-                    SimTK::dot(k.getAngularDerivative(c), xCrossE);
+    const fast::Mat33& M = subtreeMoment_[j];
+    const fast::Vec3 xCrossE(M(1, 2) - M(2, 1), M(2, 0) - M(0, 2), M(0, 1) - M(1, 0));
+    gradientQ_[c] = fast::dot(k.getLinearDerivative(c), subtreeForce_[j]) +
+                    fast::dot(k.getAngularDerivative(c), xCrossE);
   }
   for (size_t g = 0; g < problem_.coordinateGoals.size(); ++g) {
     const int c = problem_.coordinateGoals[g].coordinate;
@@ -445,8 +453,8 @@ double InverseKinematicsObjective::calcObjectiveAtCoordinates(const double* q) {
   for (int k = 0; k < nm; ++k) {
     if (markerScale_[k] == 0) continue;
     const IKMarkerGoal& g = problem_.markers[k];
-    const SimTK::Vec3 e = kinematics_.findStationLocation(g.body, g.stationInBody) - observed_[k];
-    sum += markerScale_[k] * markerScale_[k] * e.normSqr();
+    const fast::Vec3 e = kinematics_.findStationLocation(g.body, stations_[k]) - observed_[k];
+    sum += markerScale_[k] * markerScale_[k] * fast::dot(e, e);
   }
   for (size_t j = 0; j < problem_.coordinateGoals.size(); ++j) {
     const IKCoordinateGoal& g = problem_.coordinateGoals[j];
@@ -485,10 +493,12 @@ void InverseKinematicsObjective::calcMarkerErrors(const double* q, double* squar
   const int nm = static_cast<int>(problem_.markers.size());
   for (int k = 0; k < nm; ++k) {
     const IKMarkerGoal& g = problem_.markers[k];
-    const SimTK::Vec3 p = kinematics_.findStationLocation(g.body, g.stationInBody);
-    if (locations) locations[k] = p;
-    if (squaredErrors)
-      squaredErrors[k] = observed_[k].isFinite() ? (p - observed_[k]).normSqr() : 0.0;
+    const fast::Vec3 p = kinematics_.findStationLocation(g.body, stations_[k]);
+    if (locations) locations[k] = p.toSimTK();
+    if (squaredErrors) {
+      const fast::Vec3 e = p - observed_[k];
+      squaredErrors[k] = isObserved_[k] ? fast::dot(e, e) : 0.0;
+    }
   }
 }
 

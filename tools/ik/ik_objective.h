@@ -114,7 +114,9 @@ class InverseKinematicsObjective : public LeastSquaresProblem {
   double constraintScale_ = 0;  // √w_c, 0 without constraint rows
 
   // Per frame.
-  std::vector<SimTK::Vec3> observed_;
+  std::vector<fast::Vec3> observed_;
+  std::vector<bool> isObserved_;
+  std::vector<fast::Vec3> stations_;  // each marker in its body
   std::vector<double> markerScale_;  // √(w_i/Σw), 0 if not observed
   std::vector<double> references_;   // per coordinate goal
   double prescribedTime_ = 0;
@@ -124,10 +126,10 @@ class InverseKinematicsObjective : public LeastSquaresProblem {
   std::vector<double> q_;
   std::vector<double> dqdx_;  // Infinity: nc x nv, row-major
   std::vector<double> residuals_;         // the latest calcResiduals' r
-  std::vector<SimTK::Vec3> markerForce_;  // e_i per marker (0 if unobserved)
-  std::vector<SimTK::Vec3> markerPoint_;  // p_i
-  std::vector<SimTK::Vec3> subtreeForce_;   // per joint: Σ e_i outboard
-  std::vector<SimTK::Mat33> subtreeMoment_; // per joint: Σ p_i e_iᵀ outboard
+  std::vector<fast::Vec3> markerForce_;     // e_i per marker (0 if unobserved)
+  std::vector<fast::Vec3> markerPoint_;     // p_i
+  std::vector<fast::Vec3> subtreeForce_;    // per joint: Σ e_i outboard
+  std::vector<fast::Mat33> subtreeMoment_;  // per joint: Σ p_i e_iᵀ outboard
   std::vector<double> hessianQ_;     // nc x nc
   std::vector<double> gradientQ_;    // nc: ∂(½‖r‖²)/∂q, Infinity only
   std::vector<double> curvatureQ_;   // Infinity: per coordinate nv x nv, ∂²q/∂x²

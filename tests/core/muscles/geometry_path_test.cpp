@@ -242,6 +242,17 @@ TEST(GeometryPathWrap, LengtheningSpeedAndForces) {
     EXPECT_NEAR((F - 10.0 * (r2 - ins).normalize()).norm(), 0, 1e-12);
     // Its moment about the pin is the tension times the pulley radius.
     EXPECT_NEAR(bodyForces[model->getMobilizedBodyIndex(1)][0][2], 10.0 * r, 1e-12);
+
+    // Computing the path once, then speed and forces from it, is the same.
+    PathWorkspace once;
+    calcActivePathPoints(*model, s, md.path, once);
+    EXPECT_EQ(calcPathLength(once.points), calcPathLength(*model, s, md.path));
+    EXPECT_EQ(calcComputedPathLengtheningSpeed(*model, s, md.path, once), speed);
+    SimTK::Vector_<SimTK::SpatialVec> sameForces(model->getMatter().getNumBodies(),
+                                                 SimTK::SpatialVec(0));
+    SimTK::Vector sameMobility(s.getNU(), 0.0);
+    addInComputedPathForces(*model, s, md.path, 10.0, sameForces, sameMobility, once);
+    for (int b = 0; b < sameForces.size(); ++b) EXPECT_EQ(sameForces[b], bodyForces[b]);
   }
 }
 

@@ -224,20 +224,25 @@ TEST(WrapArm26, LengtheningSpeedIsMomentArmTimesSpeed) {
   }
 }
 
-// For the record: the cost of a path evaluation with wrapping.
+// For the record: the cost of a path length with wrapping, at two poses
+// where most muscles wrap.
 TEST(WrapArm26, EvaluationCost) {
   Arm26 a;
-  a.pose(0.8, 1.2);
-  for (const MuscleDescription& md : a.m.muscles) {
-    const int n = 2000;
-    const auto t0 = std::chrono::steady_clock::now();
-    double sum = 0;
-    for (int i = 0; i < n; ++i) sum += calcPathLength(*a.model, a.s, md.path, a.ws);
-    const double us =
-        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
-        n;
-    std::printf("%-8s %zu PathWraps: %.2f us per length (%.6f)\n", md.name.c_str(),
-                md.path.wraps.size(), us, sum / n);
+  for (auto [shoulderAngle, elbowAngle] : {std::pair{0.0, 0.3}, std::pair{1.6, 2.0}}) {
+    a.pose(shoulderAngle, elbowAngle);
+    for (int k = 0; k < static_cast<int>(a.m.muscles.size()); ++k) {
+      const int wraps = a.countWraps(k);
+      const int n = 2000;
+      const auto t0 = std::chrono::steady_clock::now();
+      double sum = 0;
+      for (int i = 0; i < n; ++i) sum += a.length(k);
+      const double us =
+          std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
+          n;
+      EXPECT_TRUE(std::isfinite(sum));
+      std::printf("pose %.1f, %.1f: %-8s %d wrap(s) in use: %.2f us per length\n", shoulderAngle,
+                  elbowAngle, a.m.muscles[k].name.c_str(), wraps, us);
+    }
   }
 }
 
