@@ -16,24 +16,26 @@ seconds=${1:-60}
 build="${KINESIM_FUZZ_DIR:-$here/build-fuzz}"
 jobs=${KINESIM_FUZZ_JOBS:-1}
 
-if [[ ! -f "$build/build.ninja" ]]; then
-  CC=clang CXX=clang++ cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-    -DKINESIM_FUZZ=ON -DKINESIM_BUILD_APP=OFF -DKINESIM_BUILD_TESTS=OFF \
-    -DKINESIM_BUILD_BENCH=OFF >/dev/null
-fi
-cmake --build "$build" -j"$(nproc)"
+CC=clang CXX=clang++ cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+  -DKINESIM_FUZZ=ON -DKINESIM_BUILD_APP=OFF -DKINESIM_BUILD_TESTS=OFF \
+  -DKINESIM_BUILD_BENCH=OFF >/dev/null
 
 targets=("$@")
 if [[ ${#targets[@]} -eq 0 ]]; then
   read -r -a targets < <(tr ';' ' ' <"$build/fuzz_targets.txt")
 fi
+# Only the fuzz executables and what they link: not the test suite or tools.
+cmake --build "$build" -j"$(nproc)" --target "${targets[@]/#/fuzz_}"
 
 mkdir -p "$build/logs" "$build/findings"
 "$here/fuzz/make_seed_corpus.sh" "$build/seeds" "${targets[@]}" >/dev/null
 
 # Leaks are findings; Debian's uninstrumented libraries are covered by the
 # suppressions (see the files for why each entry is there).
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:symbolize=1"
+# verify_asan_link_order=0: clang's shared sanitizer runtime (see the root
+# CMakeLists.txt) is not first in the executables' library list, which ASan
+# only needs for libraries that intercept malloc before it; ours do not.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:symbolize=1:verify_asan_link_order=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$here/fuzz/ubsan.supp"
 export LSAN_OPTIONS="suppressions=$here/fuzz/lsan.supp"
 

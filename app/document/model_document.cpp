@@ -23,7 +23,10 @@ bool ModelDocument::openModel(const QString& path, QString* error) {
     log::error(e.what());
     return false;
   }
+  // A copied State keeps its values but not its realized cache: realize it
+  // again so readers (the 3D view, panels) can ask for positions at once.
   state_ = model_->getDefaultState();
+  model_->getSystem().realize(state_, SimTK::Stage::Position);
   modelPath_ = path;
   activations_.assign(model_->getNumMuscles(), 0.0);
   for (int m = 0; m < model_->getNumMuscles(); ++m)
@@ -82,6 +85,7 @@ bool ModelDocument::isCoordinateEditable(int coordinate) const {
 void ModelDocument::resetPose() {
   if (!model_) return;
   state_ = model_->getDefaultState();
+  model_->getSystem().realize(state_, SimTK::Stage::Position);
   emit stateChanged();
 }
 

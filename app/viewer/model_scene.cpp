@@ -205,6 +205,8 @@ void ModelScene::update(const ModelDocument& document) {
   if (document.hasModel()) {
     const Model& model = document.getModel();
     const SimTK::State& state = document.getState();
+    // Free when the document has realized it; safe when it has not.
+    model.getSystem().realize(state, SimTK::Stage::Position);
     for (size_t b = 0; b < bodyTransforms_.size(); ++b)
       bodyTransforms_[b]->setMatrix(
           toOsg(model.getMobilizedBody(static_cast<int>(b)).getBodyTransform(state)));

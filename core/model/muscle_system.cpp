@@ -67,11 +67,14 @@ class ThelenMuscleForce : public SimTK::Force::Custom::Implementation {
     const SimTK::Vector& z = s.getZ(data_->subsystem);
     const double activation = z[2 * a.muscleSlot];
     const double fiberLength = z[2 * a.muscleSlot + 1];
-    const double length = calcPathLength(model, s, md.path);
-    const double speed = calcPathLengtheningSpeed(model, s, md.path);
+    // The path (and its wraps) is computed once for length, speed and forces.
+    thread_local PathWorkspace ws;
+    calcActivePathPoints(model, s, md.path, ws);
+    const double length = calcPathLength(ws.points);
+    const double speed = calcComputedPathLengtheningSpeed(model, s, md.path, ws);
     Thelen2003Muscle::Dynamics dyn;
     muscle.calcDynamics(activation, fiberLength, length, speed, dyn);
-    addInPathForces(model, s, md.path, dyn.tendonForce, bodyForces, mobilityForces);
+    addInComputedPathForces(model, s, md.path, dyn.tendonForce, bodyForces, mobilityForces, ws);
     std::vector<double>& zdot = updZDotCache(*data_, s);
     const double excitation = data_->getControl(actuator_, s.getTime());
     zdot[2 * a.muscleSlot] = muscle.calcActivationDerivative(excitation, activation);
@@ -113,7 +116,8 @@ class PathActuatorForce : public SimTK::Force::Custom::Implementation {
     const PathActuatorDescription& d =
         data_->model->getDescription().pathActuators[a.descriptionIndex];
     const double tension = data_->getControl(actuator_, s.getTime()) * d.optimalForce;
-    addInPathForces(*data_->model, s, d.path, tension, bodyForces, mobilityForces);
+    thread_local PathWorkspace ws;
+    addInPathForces(*data_->model, s, d.path, tension, bodyForces, mobilityForces, ws);
   }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0; }
 

@@ -60,8 +60,10 @@ struct WrapLineResult {
   SimTK::Vec3 r1{SimTK::NaN};  // tangent point nearer the segment's first point
   SimTK::Vec3 r2{SimTK::NaN};  // tangent point nearer its second point
   double length = 0;           // along the surface from r1 to r2
-  // OpenSim's surface points (what its GUI draws between the tangent
-  // points). Reused between calls: its capacity is kept.
+  // The surface path from r1 towards r2 as OpenSim samples it for drawing
+  // (for the sphere a correctly turned arc: OpenSim's own sphere points are
+  // mis-scaled, see wrap_sphere.cpp). Reused between calls: its capacity is
+  // kept.
   std::vector<SimTK::Vec3> surfacePoints;
   // OpenSim's aFlag: true when r1, r2 and the surface points were set.
   bool pointsSet = false;
@@ -69,7 +71,8 @@ struct WrapLineResult {
 
 // Wraps the segment p1-p2 (both in the frame of the body carrying `object`)
 // over it. Fills `out` (r1, r2, surface points in the body frame when the
-// status is Wrapped or MandatoryWrap) and returns the status.
+// status is Wrapped or MandatoryWrap) and returns the status. Throws
+// kinesim::Error for a WrapTorus (not computed yet) and for a bad quadrant.
 WrapStatus wrapSegment(const WrapObjectDescription& object, const WrapSettings& settings,
                        const SimTK::Vec3& p1, const SimTK::Vec3& p2, WrapLineResult& out);
 

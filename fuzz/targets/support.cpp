@@ -44,14 +44,16 @@ void checkMessage(const char* target, const std::string& message,
 }
 
 const std::string& getScratchDir() {
-  static const std::string dir = [] {
+  // Never destroyed: the exit handler that removes the folder runs after
+  // static destructors would have run.
+  static const std::string& dir = *new std::string([] {
     const char* tmp = std::getenv("TMPDIR");
     const fs::path base = tmp && *tmp ? fs::path(tmp) : fs::path("/tmp");
     const fs::path d = base / ("kinesim-fuzz-" + std::to_string(::getpid()));
     fs::create_directories(d);
     std::atexit(removeScratchDir);
     return d.string();
-  }();
+  }());
   return dir;
 }
 

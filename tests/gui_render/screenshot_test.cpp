@@ -25,30 +25,40 @@ TEST(ScreenshotTest, Leg39PictureHasBonesWhereFemurAndTibiaProject) {
 
   OffscreenRenderer renderer(size);
   ASSERT_TRUE(renderer.isValid()) << renderer.getError().toStdString();
-  const QImage frame = renderer.render(*document, CameraPreset::Front);
-  ASSERT_EQ(frame.size(), size);
+  // Bones alone first: in front, muscles run over the femur's shaft.
+  renderer.updScene().setShowMuscles(false);
+  renderer.updScene().setShowMarkers(false);
+  const QImage bones = renderer.render(*document, CameraPreset::Front);
+  ASSERT_EQ(bones.size(), size);
+  bones.save(QString::fromStdString(dir + "/leg39_bones.png"));
   const QPoint femur = projectWith(renderer, test::getShaftCentre(test::getMeshVerticesInGround(
                                                  *document, "femur_r", "femur_r.vtp")));
   const QPoint tibia = projectWith(renderer, test::getShaftCentre(test::getMeshVerticesInGround(
                                                  *document, "tibia_r", "tibia_r.vtp")));
-  EXPECT_TRUE(test::nearPixel(frame, femur, test::isBone)) << test::describePixel(frame, femur);
-  EXPECT_TRUE(test::nearPixel(frame, tibia, test::isBone)) << test::describePixel(frame, tibia);
-  // The corners are far from the model: background.
+  EXPECT_TRUE(test::nearPixel(bones, femur, test::isBone)) << test::describePixel(bones, femur);
+  EXPECT_TRUE(test::nearPixel(bones, tibia, test::isBone)) << test::describePixel(bones, tibia);
+  // The top corners are far from the model: background.
   for (const QPoint& corner : {QPoint(0, 0), QPoint(size.width() - 1, 0)})
-    EXPECT_TRUE(test::isBackground(frame.pixel(corner))) << test::describePixel(frame, corner);
+    EXPECT_TRUE(test::isBackground(bones.pixel(corner))) << test::describePixel(bones, corner);
 
-  // The public function draws the same picture, and no window was shown.
+  // The public function draws everything (muscles, markers), exactly as the
+  // renderer does, and shows no window.
+  renderer.updScene().setShowMuscles(true);
+  renderer.updScene().setShowMarkers(true);
+  const QImage everything = renderer.render(*document, CameraPreset::Front);
   QImage picture;
   QString error;
   ASSERT_TRUE(renderModelToImage(*document, size, picture, &error)) << error.toStdString();
   const std::string path = dir + "/leg39.png";
   ASSERT_TRUE(picture.save(QString::fromStdString(path)));
-  EXPECT_EQ(picture, frame);
+  EXPECT_EQ(picture, everything);
+  EXPECT_GT(test::countPixels(picture, test::isMuscleBlue), 300);  // default activation 0.05
+  EXPECT_GT(test::countPixels(picture, test::isModelMarker), 300);
   for (const QWindow* window : QGuiApplication::topLevelWindows())
     EXPECT_FALSE(window->isVisible()) << window->objectName().toStdString();
+  // Written as a PNG that reads back the same.
   const QImage reread(QString::fromStdString(path));
-  ASSERT_EQ(reread.size(), size);
-  EXPECT_TRUE(test::nearPixel(reread, femur, test::isBone));
+  EXPECT_EQ(reread.convertToFormat(QImage::Format_RGB32), picture);
 }
 
 TEST(ScreenshotTest, FailsWithReasonWithoutModel) {

@@ -145,7 +145,7 @@ void IndependentDynamics::calcDerivative(double t, const double* y, double* ydot
     mt.path.calcLengthAndSpeed(tree_, q, qdot, length, speed);
     const double activation = z[2 * k];
     mt.model->calcDynamics(activation, z[2 * k + 1], length, speed, dyn);
-    mt.path.addForces(tree_, q, C, dyn.tendonForce, rhs);
+    mt.path.addForces(tree_, C, dyn.tendonForce, rhs);
     const double excitation = controls_ && mt.actuator >= 0 ? controlValues_[mt.actuator] : 0.0;
     zdot[2 * k] = mt.model->calcActivationDerivative(excitation, activation);
     zdot[2 * k + 1] = dyn.fiberVelocity;
@@ -154,7 +154,7 @@ void IndependentDynamics::calcDerivative(double t, const double* y, double* ydot
     const double control = controls_ ? controlValues_[pa.actuator] : 0.0;
     double length, speed;
     pa.path.calcLengthAndSpeed(tree_, q, qdot, length, speed);
-    pa.path.addForces(tree_, q, C, control * pa.optimalForce, rhs);
+    pa.path.addForces(tree_, C, control * pa.optimalForce, rhs);
   }
   for (const CoordinateActuatorTerm& ca : coordinateActuators_) {
     const double force = (controls_ ? controlValues_[ca.actuator] : 0.0) * ca.optimalForce;

@@ -29,15 +29,16 @@ class PathEvaluator {
                           double& length, double& speed);
   // Adds the generalized forces (in θ) of `tension` along the path as last
   // computed. C is the coupling matrix (coordinates x θ, row-major).
-  void addForces(const TreeDynamics& tree, const double* q, const double* C, double tension,
+  void addForces(const TreeDynamics& tree, const double* C, double tension,
                  double* rhs) const;
 
  private:
   struct Point {
     PathPointType type = PathPointType::Fixed;
     int body = 0;
-    SimTK::Transform X_BF;
-    SimTK::Vec3 location{0};
+    fd::Frame X_BF;
+    fd::V3 location;       // in the frame
+    fd::V3 locationInBody;  // fixed and conditional points
     int coordinate = -1;  // Conditional
     double rangeMin = 0, rangeMax = 0;
     FunctionPtr functions[3];  // Moving
@@ -46,7 +47,8 @@ class PathEvaluator {
   };
   struct Active {
     int point = -1;
-    SimTK::Vec3 x{0}, v{0};  // ground
+    fd::V3 x, v;  // ground
+    fd::V3 dr;    // moving points: d(location in frame)_k / dq of axis k's coordinate
   };
 
   std::vector<Point> points_;

@@ -9,13 +9,19 @@ namespace kinesim {
 
 namespace {
 
-using SimTK::cross;
-using SimTK::dot;
-using SimTK::Vec3;
+using fd::cross;
+using fd::dot;
+using fd::M33;
+using fd::V3;
 
-SimTK::Mat33 makeInertiaMatrix(const std::array<double, 6>& i) {
+constexpr int kMaxColumns = 32;
+
+M33 makeInertiaMatrix(const std::array<double, 6>& i) {
   // Ixx Iyy Izz Ixy Ixz Iyz.
-  return SimTK::Mat33(i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2]);
+  M33 r;
+  const double m[9] = {i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2]};
+  std::copy(m, m + 9, r.m);
+  return r;
 }
 
 }  // namespace
@@ -38,6 +44,8 @@ std::string TreeDynamics::findUnsupportedReason(const ModelDescription& m) {
         if (a.function && a.function->getArgumentSize() > 6)
           return "an axis of the joint '" + j.name + "' has a function of more than 6 arguments";
   }
+  if (m.getNumFreeCoordinates() > kMaxColumns)
+    return "it has more than " + std::to_string(kMaxColumns) + " free coordinates";
   return "";
 }
 
@@ -51,14 +59,14 @@ TreeDynamics::TreeDynamics(const Model& model, int numIndependent, bool useBuilt
     Body& body = bodies_[b];
     const BodyDescription& d = m.bodies[b];
     if (useBuiltInertia) {
-      const SimTK::MassProperties mp =
-          model.getMobilizedBody(static_cast<int>(b)).getBodyMassProperties(model.getDefaultState());
+      const SimTK::MassProperties mp = model.getMobilizedBody(static_cast<int>(b))
+                                           .getBodyMassProperties(model.getDefaultState());
       body.mass = mp.getMass();
-      body.massCenter = mp.getMassCenter();
-      body.centralInertia = mp.calcCentralInertia().toMat33();
+      body.massCenter = V3(mp.getMassCenter());
+      body.centralInertia = M33::fromMat33(mp.calcCentralInertia().toMat33());
     } else if (d.mass > SimTK::SignificantReal) {  // massless bodies carry no inertia, as in Model
       body.mass = d.mass;
-      body.massCenter = d.massCenter;
+      body.massCenter = V3(d.massCenter);
       body.centralInertia = makeInertiaMatrix(d.inertia);
     }
   }
@@ -67,49 +75,75 @@ TreeDynamics::TreeDynamics(const Model& model, int numIndependent, bool useBuilt
     Joint joint;
     joint.inboard = e.inboardBody;
     joint.outboard = e.outboardBody;
-    joint.X_PF = j.parentFrame.X_BF;
-    joint.X_MB = ~j.childFrame.X_BF;
+    joint.X_PF = fd::Frame::fromTransform(j.parentFrame.X_BF);
+    joint.X_MB = fd::Frame::fromTransform(~j.childFrame.X_BF);
+    joint.identityR_PF = fd::isIdentity(joint.X_PF.R);
+    joint.identityR_MB = fd::isIdentity(joint.X_MB.R);
     if (j.type == JointType::Weld || (j.type == JointType::Custom && j.coordinates.empty())) {
       joint.weld = true;
     } else if (j.type == JointType::Pin || j.type == JointType::Slider) {
       Axis& a = joint.axes[j.type == JointType::Pin ? 0 : 3];
-      a.direction = SimTK::UnitVec3(j.type == JointType::Pin ? Vec3(0, 0, 1) : Vec3(1, 0, 0));
-      a.identity = true;
+      a.direction = j.type == JointType::Pin ? V3(0, 0, 1) : V3(1, 0, 0);
+      a.linear = true;
+      a.constant = false;
       a.numArguments = 1;
       a.arguments[0] = j.coordinates[0];
     } else {
       for (int k = 0; k < 6; ++k) {
         const TransformAxisDescription& d = j.spatialTransform[k];
         Axis& a = joint.axes[k];
-        a.direction = SimTK::UnitVec3(d.axis);
+        a.direction = V3(SimTK::Vec3(SimTK::UnitVec3(d.axis)));  // normalized as Simbody does
         a.function = d.function;
         if (!a.function) continue;
-        a.numArguments = std::min(static_cast<int>(d.coordinates.size()),
-                                  a.function->getArgumentSize());
+        a.numArguments =
+            std::min(static_cast<int>(d.coordinates.size()), a.function->getArgumentSize());
         for (int i = 0; i < a.numArguments; ++i) a.arguments[i] = d.coordinates[i];
+        a.constant = a.numArguments == 0;
+        const double zeros[6] = {0, 0, 0, 0, 0, 0};
+        if (a.constant) a.value = a.function->calcValue(zeros);
+        if (a.numArguments == 1 && a.function->getTypeName() == "LinearFunction") {
+          // The usual CustomJoint axis: no function calls in the inner loop.
+          const int first = 0;
+          a.linear = true;
+          a.slope = a.function->calcPartialDerivative(&first, 1, zeros);
+          a.offset = a.function->calcValue(zeros);
+        }
       }
     }
+    joint.coordinates = j.coordinates;
+    joint.locked = !joint.weld;
+    for (int c : j.coordinates) joint.locked = joint.locked && m.coordinates[c].locked;
+    joint.cachedQ.assign(j.coordinates.size(), 0.0);
     joints_.push_back(joint);
+    // A body moves if its joint has a coordinate that is not locked, or its
+    // inboard body moves.
+    bool moves = bodies_[e.inboardBody].moves;
+    for (int c : j.coordinates) moves = moves || !m.coordinates[c].locked;
+    bodies_[e.outboardBody].moves = moves;
   }
-  jw_.assign(bodies_.size() * std::max(ni_, 1), Vec3(0));
-  jv_.assign(bodies_.size() * std::max(ni_, 1), Vec3(0));
-  axisColumns_.assign(6 * std::max(ni_, 1), 0.0);
+  const size_t n = std::max(ni_, 1);
+  jw_.assign(bodies_.size() * n, V3());
+  jv_.assign(bodies_.size() * n, V3());
+  axisColumns_.assign(6 * n, 0.0);
 }
 
 void TreeDynamics::evaluateAxis(const Axis& axis, const double* q, const double* qdot,
                                 const double* qddotBias, const double* C, double& s, double& sdot,
                                 double& sddot, double* sdotColumns) const {
   std::fill(sdotColumns, sdotColumns + ni_, 0.0);
-  s = sdot = sddot = 0;
-  if (axis.identity) {
-    const int c = axis.arguments[0];
-    s = q[c];
-    sdot = qdot[c];
-    sddot = qddotBias[c];
-    for (int i = 0; i < ni_; ++i) sdotColumns[i] = C[c * ni_ + i];
+  sdot = sddot = 0;
+  if (axis.constant) {
+    s = axis.value;
     return;
   }
-  if (!axis.function) return;
+  if (axis.linear) {
+    const int c = axis.arguments[0];
+    s = axis.slope * q[c] + axis.offset;
+    sdot = axis.slope * qdot[c];
+    sddot = axis.slope * qddotBias[c];
+    for (int i = 0; i < ni_; ++i) sdotColumns[i] = axis.slope * C[c * ni_ + i];
+    return;
+  }
   double x[6] = {0, 0, 0, 0, 0, 0};
   const int na = axis.numArguments;
   for (int k = 0; k < na; ++k) x[k] = q[axis.arguments[k]];
@@ -130,38 +164,61 @@ void TreeDynamics::evaluateAxis(const Axis& axis, const double* q, const double*
 void TreeDynamics::calcKinematics(const double* q, const double* qdot, const double* qddotBias,
                                   const double* C) {
   double* cols = axisColumns_.data();
+  const int nc = ni_;
+  V3 wCol[kMaxColumns], vCol[kMaxColumns];
   for (const Joint& j : joints_) {
     const Body& P = bodies_[j.inboard];
     Body& B = bodies_[j.outboard];
-    const Vec3* JwP = &jw_[j.inboard * ni_];
-    const Vec3* JvP = &jv_[j.inboard * ni_];
-    Vec3* JwB = &jw_[j.outboard * ni_];
-    Vec3* JvB = &jv_[j.outboard * ni_];
+    const V3* JwP = &jw_[j.inboard * ni_];
+    const V3* JvP = &jv_[j.inboard * ni_];
+    V3* JwB = &jw_[j.outboard * ni_];
+    V3* JvB = &jv_[j.outboard * ni_];
 
     // The mobilizer's relative motion in F: X_FM, its velocity (ω, v of M's
     // origin), the acceleration at θ̈ = 0 and the velocity columns per θ̇_i.
-    SimTK::Rotation R_FM;
-    Vec3 p_FM(0), w_FM(0), v_FM(0), wdot_FM(0), vdot_FM(0);
-    Vec3 wCol[32], vCol[32];
-    const int nc = std::min(ni_, 32);
-    for (int i = 0; i < nc; ++i) wCol[i] = vCol[i] = Vec3(0);
-    if (!j.weld) {
+    M33 R_FM;
+    V3 p_FM, w_FM, v_FM, wdot_FM, vdot_FM;
+    for (int i = 0; i < nc; ++i) wCol[i] = vCol[i] = V3();
+    if (j.locked) {
+      // Constant X_FM: recomputed only if a locked value changed. A body
+      // fixed to a body at rest is at rest too: nothing to do once done.
+      bool same = j.cached;
+      for (size_t k = 0; same && k < j.coordinates.size(); ++k)
+        same = j.cachedQ[k] == q[j.coordinates[k]];
+      if (same && !B.moves) continue;
+      if (!same) {
+        double s[6], sd[6], sdd[6];
+        for (int k = 0; k < 6; ++k)
+          evaluateAxis(j.axes[k], q, qdot, qddotBias, C, s[k], sd[k], sdd[k], cols + k * ni_);
+        j.cachedR_FM = M33::fromAngleAxis(s[0], j.axes[0].direction) *
+                       M33::fromAngleAxis(s[1], j.axes[1].direction) *
+                       M33::fromAngleAxis(s[2], j.axes[2].direction);
+        j.cachedP_FM = s[3] * j.axes[3].direction + s[4] * j.axes[4].direction +
+                       s[5] * j.axes[5].direction;
+        for (size_t k = 0; k < j.coordinates.size(); ++k) j.cachedQ[k] = q[j.coordinates[k]];
+        j.cached = true;
+      }
+      R_FM = j.cachedR_FM;
+      p_FM = j.cachedP_FM;
+    } else if (!j.weld) {
       double s[6], sd[6], sdd[6];
       for (int k = 0; k < 6; ++k)
         evaluateAxis(j.axes[k], q, qdot, qddotBias, C, s[k], sd[k], sdd[k], cols + k * ni_);
-      const SimTK::Rotation R0(s[0], j.axes[0].direction);
-      const SimTK::Rotation R01 = R0 * SimTK::Rotation(s[1], j.axes[1].direction);
-      R_FM = R01 * SimTK::Rotation(s[2], j.axes[2].direction);
+      // Zero angles (the usual second and third rotation) cost nothing.
+      const M33 R0 = M33::fromAngleAxis(s[0], j.axes[0].direction);
+      const M33 R01 = s[1] == 0 ? R0 : R0 * M33::fromAngleAxis(s[1], j.axes[1].direction);
+      R_FM = s[2] == 0 ? R01 : R01 * M33::fromAngleAxis(s[2], j.axes[2].direction);
       // Rotation axes as carried by the rotations before them, and their
       // rates.
-      const Vec3 b0 = Vec3(j.axes[0].direction);
-      const Vec3 b1 = R0 * Vec3(j.axes[1].direction);
-      const Vec3 b2 = R01 * Vec3(j.axes[2].direction);
-      const Vec3 w0 = b0 * sd[0];
-      const Vec3 b1dot = cross(w0, b1);
-      const Vec3 b2dot = cross(w0 + b1 * sd[1], b2);
-      const Vec3 t3 = Vec3(j.axes[3].direction), t4 = Vec3(j.axes[4].direction),
-                 t5 = Vec3(j.axes[5].direction);
+      const V3 b0 = j.axes[0].direction;
+      const V3 b1 = R0 * j.axes[1].direction;
+      const V3 b2 = R01 * j.axes[2].direction;
+      const V3 w0 = b0 * sd[0];
+      const V3 b1dot = cross(w0, b1);
+      const V3 b2dot = cross(w0 + b1 * sd[1], b2);
+      const V3& t3 = j.axes[3].direction;
+      const V3& t4 = j.axes[4].direction;
+      const V3& t5 = j.axes[5].direction;
       p_FM = s[3] * t3 + s[4] * t4 + s[5] * t5;
       w_FM = w0 + b1 * sd[1] + b2 * sd[2];
       v_FM = t3 * sd[3] + t4 * sd[4] + t5 * sd[5];
@@ -174,22 +231,22 @@ void TreeDynamics::calcKinematics(const double* q, const double* qdot, const dou
     }
 
     // Into ground: F is fixed on the inboard body P, M on the outboard B.
-    const SimTK::Rotation R_GF = P.R * j.X_PF.R();
-    const Vec3 r_F = P.p + P.R * j.X_PF.p();
-    const Vec3 r_M = r_F + R_GF * p_FM;
-    const SimTK::Rotation R_GM = R_GF * R_FM;
-    B.R = R_GM * j.X_MB.R();
-    B.p = r_M + R_GM * j.X_MB.p();
-    const Vec3 wRel = R_GF * w_FM;
-    const Vec3 vRel = R_GF * v_FM;
-    const Vec3 d = r_M - P.p;  // P's origin to M's origin
-    const Vec3 e = B.p - r_M;  // M's origin to B's origin
+    const M33 R_GF = j.identityR_PF ? P.R : P.R * j.X_PF.R;
+    const V3 r_F = P.p + P.R * j.X_PF.p;
+    const V3 r_M = r_F + R_GF * p_FM;
+    const M33 R_GM = R_GF * R_FM;
+    B.R = j.identityR_MB ? R_GM : R_GM * j.X_MB.R;
+    B.p = r_M + R_GM * j.X_MB.p;
+    const V3 wRel = R_GF * w_FM;
+    const V3 vRel = R_GF * v_FM;
+    const V3 d = r_M - P.p;  // P's origin to M's origin
+    const V3 e = B.p - r_M;  // M's origin to B's origin
     B.w = P.w + wRel;
-    const Vec3 v_M = P.v + cross(P.w, d) + vRel;
+    const V3 v_M = P.v + cross(P.w, d) + vRel;
     B.v = v_M + cross(B.w, e);
     B.alpha = P.alpha + R_GF * wdot_FM + cross(P.w, wRel);
-    const Vec3 a_M = P.a + cross(P.alpha, d) + cross(P.w, cross(P.w, d)) + 2.0 * cross(P.w, vRel) +
-                     R_GF * vdot_FM;
+    const V3 a_M = P.a + cross(P.alpha, d) + cross(P.w, cross(P.w, d)) + 2.0 * cross(P.w, vRel) +
+                   R_GF * vdot_FM;
     B.a = a_M + cross(B.alpha, e) + cross(B.w, cross(B.w, e));
     for (int i = 0; i < nc; ++i) {
       JwB[i] = JwP[i] + R_GF * wCol[i];
@@ -198,19 +255,20 @@ void TreeDynamics::calcKinematics(const double* q, const double* qdot, const dou
   }
 }
 
-void TreeDynamics::addInertialForces(const SimTK::Vec3& gravity, double* M, double* rhs) const {
-  Vec3 Jc[32], IJw[32];
-  const int nc = std::min(ni_, 32);
+void TreeDynamics::addInertialForces(const SimTK::Vec3& gravityVec, double* M, double* rhs) const {
+  const V3 gravity(gravityVec);
+  V3 Jc[kMaxColumns], IJw[kMaxColumns];
+  const int nc = ni_;
   for (size_t b = 1; b < bodies_.size(); ++b) {
     const Body& B = bodies_[b];
-    if (B.mass == 0) continue;
-    const Vec3* Jw = &jw_[b * ni_];
-    const Vec3* Jv = &jv_[b * ni_];
-    const Vec3 rho = B.R * B.massCenter;
-    const Vec3 a_c = B.a + cross(B.alpha, rho) + cross(B.w, cross(B.w, rho));
-    const SimTK::Mat33 I = B.R * B.centralInertia * ~B.R;
-    const Vec3 f = B.mass * (gravity - a_c);
-    const Vec3 tau = -(I * B.alpha + cross(B.w, I * B.w));
+    if (B.mass == 0 || !B.moves) continue;  // a body at rest adds nothing
+    const V3* Jw = &jw_[b * ni_];
+    const V3* Jv = &jv_[b * ni_];
+    const V3 rho = B.R * B.massCenter;
+    const V3 a_c = B.a + cross(B.alpha, rho) + cross(B.w, cross(B.w, rho));
+    const M33 I = B.R * B.centralInertia * B.R.transpose();
+    const V3 f = B.mass * (gravity - a_c);
+    const V3 tau = -(I * B.alpha + cross(B.w, I * B.w));
     for (int i = 0; i < nc; ++i) {
       Jc[i] = Jv[i] + cross(Jw[i], rho);
       IJw[i] = I * Jw[i];
@@ -222,14 +280,12 @@ void TreeDynamics::addInertialForces(const SimTK::Vec3& gravity, double* M, doub
   }
 }
 
-void TreeDynamics::addPointForce(int body, const SimTK::Vec3& x, const SimTK::Vec3& F,
-                                 double* rhs) const {
+void TreeDynamics::addPointForce(int body, const V3& x, const V3& F, double* rhs) const {
   if (body == 0) return;
-  const Vec3* Jw = &jw_[body * ni_];
-  const Vec3* Jv = &jv_[body * ni_];
-  const Vec3 r = x - bodies_[body].p;
+  const V3* Jw = &jw_[body * ni_];
+  const V3* Jv = &jv_[body * ni_];
   // F · (Jv + Jw × r) = F · Jv + Jw · (r × F).
-  const Vec3 moment = cross(r, F);
+  const V3 moment = cross(x - bodies_[body].p, F);
   for (int i = 0; i < ni_; ++i) rhs[i] += dot(F, Jv[i]) + dot(Jw[i], moment);
 }
 

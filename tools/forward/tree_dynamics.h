@@ -30,6 +30,7 @@
 #include <Simbody.h>
 
 #include "core/model/model.h"
+#include "tools/forward/small_math.h"
 
 namespace kinesim {
 
@@ -58,42 +59,57 @@ class TreeDynamics {
   void addInertialForces(const SimTK::Vec3& gravity, double* M, double* rhs) const;
 
   // Body kinematics in ground (body 0 is ground).
-  const SimTK::Rotation& getRotation(int body) const { return bodies_[body].R; }
-  const SimTK::Vec3& getOrigin(int body) const { return bodies_[body].p; }
-  SimTK::Vec3 findStationLocation(int body, const SimTK::Vec3& inBody) const {
+  const fd::M33& getRotation(int body) const { return bodies_[body].R; }
+  const fd::V3& getOrigin(int body) const { return bodies_[body].p; }
+  fd::V3 findStationLocation(int body, const fd::V3& inBody) const {
     return bodies_[body].p + bodies_[body].R * inBody;
   }
   // Velocity of the point at x (ground) fixed on the body.
-  SimTK::Vec3 calcStationVelocity(int body, const SimTK::Vec3& x) const {
-    return bodies_[body].v + SimTK::cross(bodies_[body].w, x - bodies_[body].p);
+  fd::V3 calcStationVelocity(int body, const fd::V3& x) const {
+    return bodies_[body].v + fd::cross(bodies_[body].w, x - bodies_[body].p);
   }
   // Adds the generalized force of force F (ground) applied at the point x
   // (ground) fixed on the body: rhs_i += F · ∂x/∂θ_i.
-  void addPointForce(int body, const SimTK::Vec3& x, const SimTK::Vec3& F, double* rhs) const;
+  void addPointForce(int body, const fd::V3& x, const fd::V3& F, double* rhs) const;
 
  private:
   struct Axis {
-    SimTK::UnitVec3 direction{1, 0, 0};
-    FunctionPtr function;     // null: the constant 0 (or `slope` * q below)
-    int numArguments = 0;     // arguments the function reads
+    fd::V3 direction{1, 0, 0};  // unit
+    FunctionPtr function;       // null: the constant 0
+    bool constant = true;       // s never changes (null or Constant): s = value
+    double value = 0;
+    int numArguments = 0;       // arguments the function reads
     int arguments[6] = {-1, -1, -1, -1, -1, -1};  // model coordinate indices
-    bool identity = false;    // s = q[arguments[0]] (Pin, Slider)
+    bool linear = false;        // s = slope * q[arguments[0]] + offset (Pin, Slider,
+    double slope = 1;           // and a CustomJoint axis's LinearFunction of one coordinate)
+    double offset = 0;
   };
   struct Joint {
     int inboard = 0;
     int outboard = 0;
-    SimTK::Transform X_PF;  // F in the inboard body
-    SimTK::Transform X_MB;  // the outboard body in M (X_BM⁻¹)
+    fd::Frame X_PF;  // F in the inboard body
+    fd::Frame X_MB;  // the outboard body in M (X_BM⁻¹)
+    bool identityR_PF = false;  // OpenSim's offset frames are often unrotated
+    bool identityR_MB = false;
     Axis axes[6];
     bool weld = false;
+    // Every coordinate of the joint is locked: X_FM is constant (kept from
+    // the last q it was computed for) and the joint adds no motion.
+    bool locked = false;
+    std::vector<int> coordinates;
+    mutable std::vector<double> cachedQ;
+    mutable bool cached = false;
+    mutable fd::M33 cachedR_FM;
+    mutable fd::V3 cachedP_FM;
   };
   struct Body {
     double mass = 0;
-    SimTK::Vec3 massCenter{0};         // in the body
-    SimTK::Mat33 centralInertia{0};    // about the mass center, body axes
-    SimTK::Rotation R;                 // R_GB
-    SimTK::Vec3 p{0}, w{0}, v{0};      // origin, angular velocity, origin velocity
-    SimTK::Vec3 alpha{0}, a{0};        // accelerations at θ̈ = 0
+    bool moves = false;         // some free or coupled coordinate moves it
+    fd::V3 massCenter;          // in the body
+    fd::M33 centralInertia;     // about the mass center, body axes
+    fd::M33 R;                  // R_GB
+    fd::V3 p, w, v;             // origin, angular velocity, origin velocity
+    fd::V3 alpha, a;            // accelerations at θ̈ = 0
   };
 
   void evaluateAxis(const Axis& axis, const double* q, const double* qdot,
@@ -105,7 +121,7 @@ class TreeDynamics {
   std::vector<Body> bodies_;   // description order, [0] ground
   // Per body, ni Jacobian columns: angular and origin-linear velocity per
   // unit θ̇_i.
-  std::vector<SimTK::Vec3> jw_, jv_;
+  std::vector<fd::V3> jw_, jv_;
   mutable std::vector<double> axisColumns_;  // 6 x ni scratch
 };
 

@@ -149,11 +149,10 @@ IKSolution InverseKinematicsSolver::solve(const ProgressCallback& progress, bool
   IKSolution solution;
   for (const IKMarkerGoal& g : problem_->markers) solution.markerNames.push_back(g.name);
   const int nc = model_.getNumCoordinates();
-  const int nm = static_cast<int>(problem_->markers.size());
   const int nv = objective_->getNumVariables();
 
   // The model's initial pose (OpenSim's default state, couplers assembled).
-  std::vector<double> q(nc), x(nv), squared(nm);
+  std::vector<double> q(nc), x(nv);
   const SimTK::State& s0 = model_.getDefaultState();
   for (int c = 0; c < nc; ++c) q[c] = s0.getQ()[model_.getCoordinateQIndex(c)];
   objective_->extractVariables(q.data(), x.data());
@@ -173,25 +172,7 @@ IKSolution InverseKinematicsSolver::solve(const ProgressCallback& progress, bool
                 " (t = " + xml::formatNumber(t) + "); only the coordinate tasks and constraints "
                 "set its pose.");
     IKFrame f;
-    f.row = row;
-    f.time = t;
-    f.report = leastSquares_.solve(*objective_, x.data(), objective_->getLowerBounds().data(),
-                                   objective_->getUpperBounds().data());
-    f.objective = f.report.objective;
-    objective_->expandVariables(x.data(), q.data());
-    f.coordinates = q;
-    f.markerLocations.resize(nm);
-    objective_->calcMarkerErrors(q.data(), squared.data(), f.markerLocations.data());
-    double worstSquared = 0;
-    for (int k = 0; k < nm; ++k) {
-      f.totalSquaredError += squared[k];
-      if (squared[k] > worstSquared) {
-        worstSquared = squared[k];
-        f.worstMarker = k;
-      }
-    }
-    f.rmsError = nm > 0 ? std::sqrt(f.totalSquaredError / nm) : 0.0;
-    f.maxError = std::sqrt(worstSquared);
+    solveCurrentFrame(row, x, f);
     if (logFrames) log::info(formatIKFrameLine(f, solution.markerNames));
     solution.frames.push_back(std::move(f));
     const int done = row - firstRow_ + 1;
@@ -202,16 +183,59 @@ IKSolution InverseKinematicsSolver::solve(const ProgressCallback& progress, bool
   return solution;
 }
 
-double InverseKinematicsSolver::calcObjective(int row, const std::vector<double>& q) {
+void InverseKinematicsSolver::solveCurrentFrame(int row, std::vector<double>& x, IKFrame& f) {
+  const int nc = model_.getNumCoordinates();
+  const int nm = static_cast<int>(problem_->markers.size());
+  f.row = row;
+  f.time = markers_.times[row];
+  f.report = leastSquares_.solve(*objective_, x.data(), objective_->getLowerBounds().data(),
+                                 objective_->getUpperBounds().data());
+  f.objective = f.report.objective;
+  f.coordinates.resize(nc);
+  objective_->expandVariables(x.data(), f.coordinates.data());
+  f.markerLocations.resize(nm);
+  squared_.resize(nm);
+  objective_->calcMarkerErrors(f.coordinates.data(), squared_.data(), f.markerLocations.data());
+  double worstSquared = 0;
+  f.totalSquaredError = 0;
+  f.worstMarker = -1;
+  for (int k = 0; k < nm; ++k) {
+    f.totalSquaredError += squared_[k];
+    if (squared_[k] > worstSquared) {
+      worstSquared = squared_[k];
+      f.worstMarker = k;
+    }
+  }
+  f.rmsError = nm > 0 ? std::sqrt(f.totalSquaredError / nm) : 0.0;
+  f.maxError = std::sqrt(worstSquared);
+}
+
+double InverseKinematicsSolver::getPrescribedTime(int row) const {
   const double t = markers_.times.at(row);
-  setFrame(row, t >= 0 ? t : markers_.times[firstRow_]);
+  return t >= 0 ? t : markers_.times[firstRow_];
+}
+
+IKFrame InverseKinematicsSolver::solveFrame(int row, const std::vector<double>& start) {
+  if (static_cast<int>(start.size()) != model_.getNumCoordinates())
+    throw Error("solveFrame: the start pose has " + std::to_string(start.size()) +
+                " values; the model has " + std::to_string(model_.getNumCoordinates()) +
+                " coordinates.");
+  setFrame(row, getPrescribedTime(row));
+  std::vector<double> x(objective_->getNumVariables());
+  objective_->extractVariables(start.data(), x.data());
+  IKFrame f;
+  solveCurrentFrame(row, x, f);
+  return f;
+}
+
+double InverseKinematicsSolver::calcObjective(int row, const std::vector<double>& q) {
+  setFrame(row, getPrescribedTime(row));
   return objective_->calcObjectiveAtCoordinates(q.data());
 }
 
 std::vector<double> InverseKinematicsSolver::calcConstraintErrors(int row,
                                                                   const std::vector<double>& q) {
-  const double t = markers_.times.at(row);
-  setFrame(row, t >= 0 ? t : markers_.times[firstRow_]);
+  setFrame(row, getPrescribedTime(row));
   return objective_->calcConstraintErrors(q.data());
 }
 

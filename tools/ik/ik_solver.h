@@ -94,6 +94,12 @@ class InverseKinematicsSolver {
   // logged in OpenSim's form (formatIKFrameLine).
   IKSolution solve(const ProgressCallback& progress = {}, bool logFrames = false);
 
+  // Solves one marker-file row starting from the pose `start` (model order,
+  // rad or m): for re-solving a single frame, or polishing another solver's
+  // answer. Prescribed coordinates take the row's time (or the first
+  // frame's, for negative times).
+  IKFrame solveFrame(int row, const std::vector<double>& start);
+
   // OpenSim's objective J for a marker-file row at a full pose q (model
   // order), and the constraint errors there: for comparing solutions.
   double calcObjective(int row, const std::vector<double>& q);
@@ -103,6 +109,9 @@ class InverseKinematicsSolver {
   void rebuild();
   // Sets the objective's frame for a marker-file row.
   void setFrame(int row, double prescribedTime);
+  // Solves the frame set last from x (variables) and fills f.
+  void solveCurrentFrame(int row, std::vector<double>& x, IKFrame& f);
+  double getPrescribedTime(int row) const;
 
   const Model& model_;
   MarkerData markers_;
@@ -116,6 +125,7 @@ class InverseKinematicsSolver {
   std::unique_ptr<InverseKinematicsObjective> objective_;
   BoundedLeastSquares leastSquares_;
   std::vector<SimTK::Vec3> observed_;
+  std::vector<double> squared_;
 };
 
 }  // namespace kinesim

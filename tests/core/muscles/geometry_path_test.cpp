@@ -243,7 +243,9 @@ TEST(GeometryPathWrap, LengtheningSpeedAndForces) {
     // Its moment about the pin is the tension times the pulley radius.
     EXPECT_NEAR(bodyForces[model->getMobilizedBodyIndex(1)][0][2], 10.0 * r, 1e-12);
 
-    // Computing the path once, then speed and forces from it, is the same.
+    // Computing the path once, then speed and forces from it, is the same
+    // (the central difference above left the state at Position).
+    model->getSystem().realize(s, SimTK::Stage::Velocity);
     PathWorkspace once;
     calcActivePathPoints(*model, s, md.path, once);
     EXPECT_EQ(calcPathLength(once.points), calcPathLength(*model, s, md.path));
