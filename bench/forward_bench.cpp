@@ -67,8 +67,7 @@ void BM_Zero_CVODE(benchmark::State& st) {
   simulate(st, "zero", ForwardIntegratorMethod::Cvode, ForwardFormulation::Independent);
 }
 void BM_Psoas_RKMerson(benchmark::State& st) {
-  simulate(st, "psoas", ForwardIntegratorMethod::RungeKuttaMerson,
-           ForwardFormulation::Independent);
+  simulate(st, "psoas", ForwardIntegratorMethod::RungeKuttaMerson, ForwardFormulation::Independent);
 }
 void BM_Psoas_RKFeldberg(benchmark::State& st) {
   simulate(st, "psoas", ForwardIntegratorMethod::RungeKuttaFeldberg,

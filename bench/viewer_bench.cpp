@@ -25,7 +25,7 @@
 #include "app/viewer/model_scene.h"
 #include "app/viewer/model_view.h"
 #include "app/viewer/osg_model_view.h"
-#include "app/viewer/osg_widget.h"
+#include "app/viewer/osg_window.h"
 
 namespace {
 
@@ -52,9 +52,9 @@ double getProcessAgeSeconds() {
 }
 
 // Runs the event loop until the GL widget has presented one more frame.
-bool waitForFrame(kinesim::viewer::OsgWidget* widget, int timeoutMs = 5000) {
+bool waitForFrame(kinesim::viewer::OsgWindow* widget, int timeoutMs = 5000) {
   QEventLoop loop;
-  QObject::connect(widget, &QOpenGLWidget::frameSwapped, &loop, &QEventLoop::quit);
+  QObject::connect(widget, &QOpenGLWindow::frameSwapped, &loop, &QEventLoop::quit);
   QTimer::singleShot(timeoutMs, &loop, [&loop] { loop.exit(1); });
   return loop.exec() == 0;
 }
@@ -98,7 +98,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "no OpenGL view (run under xvfb-run with QT_QPA_PLATFORM=xcb)\n");
     return 1;
   }
-  kinesim::viewer::OsgWidget* widget = glView->getGLWidget();
+  kinesim::viewer::OsgWindow* widget = glView->getGLWindow();
   view->resize(1280, 1024);
   t = Clock::now();
   view->show();
@@ -146,7 +146,7 @@ int main(int argc, char** argv) {
   // The same motion driven by a 60 Hz timer, as the shell plays it: how
   // many of the ticks become frames.
   int presented = 0;
-  QObject::connect(widget, &QOpenGLWidget::frameSwapped, [&presented] { ++presented; });
+  QObject::connect(widget, &QOpenGLWindow::frameSwapped, [&presented] { ++presented; });
   QTimer timer;
   timer.setTimerType(Qt::PreciseTimer);
   int tick = 0;

@@ -6,8 +6,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
-#include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "core/error.h"
 #include "fuzz/fuzz_targets.h"
@@ -26,12 +26,12 @@ inline void check(bool ok, const char* target, const std::string& what) {
 // whole), and naming one of the files involved so the user knows which file
 // to fix.
 void checkMessage(const char* target, const std::string& message,
-                  std::initializer_list<const char*> fileNames);
+                  const std::vector<std::string>& fileNames);
 
 // Runs `read`; returns Accepted if it returns, Rejected for a kinesim::Error
 // whose message passes checkMessage. Any other exception is a finding.
 template <class Read>
-Outcome runReader(const char* target, std::initializer_list<const char*> fileNames, Read&& read) {
+Outcome runReader(const char* target, const std::vector<std::string>& fileNames, Read&& read) {
   try {
     read();
     return Outcome::Accepted;

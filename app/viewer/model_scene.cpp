@@ -1,5 +1,6 @@
 #include "app/viewer/model_scene.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <osg/ComputeBoundsVisitor>
@@ -11,6 +12,7 @@
 #include "app/viewer/osg_conversions.h"
 #include "app/viewer/scene_style.h"
 #include "app/viewer/shape_geometry.h"
+#include "core/kinematics/motion_pose.h"
 #include "core/log.h"
 
 namespace kinesim::viewer {
@@ -91,6 +93,7 @@ void ModelScene::clearModelNodes() {
   musclesGroup_->removeChildren(0, musclesGroup_->getNumChildren());
   bodyTransforms_.clear();
   bodyGeometry_.clear();
+  bodyGeometryBounds_.clear();
   bodyAxes_.clear();
   modelMarkers_.clear();
   muscles_.clear();
@@ -115,7 +118,7 @@ void ModelScene::rebuild(const ModelDocument& document) {
       muscleVisible_.push_back(document.isItemVisible("muscle", m));
   }
   rebuildExperimentalMarkers(document);  // also poses everything
-  rebuildFloor();
+  surveyPoses(document);
   applyVisibility();
   setSelection(selectedKind_, selectedName_);
 }
@@ -169,6 +172,9 @@ void ModelScene::addBody(const ModelDocument& document, int body) {
   bodiesGroup_->addChild(transform);
   bodyTransforms_.push_back(transform);
   bodyGeometry_.push_back(geometry);
+  osg::ComputeBoundsVisitor bounds;  // from the group itself: the body's frame
+  geometry->accept(bounds);
+  bodyGeometryBounds_.push_back(bounds.getBoundingBox());
 }
 
 void ModelScene::addMuscle(const ModelDocument& document, int muscle) {
@@ -233,11 +239,45 @@ void ModelScene::update(const ModelDocument& document) {
   }
 }
 
-void ModelScene::rebuildFloor() {
-  floorGroup_->removeChildren(0, floorGroup_->getNumChildren());
-  const osg::BoundingBox box = computeModelBounds();
+void ModelScene::expandByBones(const Model& model, const SimTK::State& state,
+                               osg::BoundingBox& box) const {
+  for (size_t b = 0; b < bodyGeometryBounds_.size(); ++b) {
+    const osg::BoundingBox& local = bodyGeometryBounds_[b];
+    if (!local.valid()) continue;
+    const SimTK::Transform& X_GB =
+        model.getMobilizedBody(static_cast<int>(b)).getBodyTransform(state);
+    for (unsigned i = 0; i < 8; ++i) {
+      const osg::Vec3 c = local.corner(i);
+      box.expandBy(toOsg(X_GB * SimTK::Vec3(c.x(), c.y(), c.z())));
+    }
+  }
+}
+
+void ModelScene::surveyPoses(const ModelDocument& document) {
+  reachBounds_.init();
+  if (document.hasModel()) {
+    const Model& model = document.getModel();
+    const SimTK::State& current = document.getState();
+    model.getSystem().realize(current, SimTK::Stage::Position);
+    expandByBones(model, current, reachBounds_);
+    if (const Table* motion = document.getMotion()) {
+      // A few dozen poses spread over the motion find its reach in a few
+      // milliseconds, however long the motion.
+      const MotionColumns columns = findMotionColumns(model, *motion);
+      const int rows = motion->getNumRows();
+      const int samples = std::min(rows, 48);
+      SimTK::State s = current;
+      for (int k = 0; k < samples; ++k) {
+        const int row = samples > 1 ? k * (rows - 1) / (samples - 1) : 0;
+        setPoseFromMotion(model, *motion, columns, motion->getTimes()[row], s);
+        expandByBones(model, s, reachBounds_);
+      }
+    }
+  }
   // A hair under the lowest point so the soles do not flicker with the grid.
-  floorHeight_ = box.valid() && box.yMin() < 0 ? box.yMin() - 0.002 : 0.0;
+  floorHeight_ =
+      reachBounds_.valid() && reachBounds_.yMin() < 0 ? reachBounds_.yMin() - 0.002 : 0.0;
+  floorGroup_->removeChildren(0, floorGroup_->getNumChildren());
   floorGroup_->addChild(makeFloorGrid(floorHeight_, kFloorHalfSize, kFloorSpacing));
 }
 

@@ -45,6 +45,14 @@ class ModelScene {
   void rebuildExperimentalMarkers(const ModelDocument& document);
   // Poses bodies, muscles and experimental markers from the document.
   void update(const ModelDocument& document);
+  // Finds where the bones reach, in the current pose and anywhere in the
+  // loaded motion, and puts the floor under that: at ground's y = 0, or
+  // under the lowest point when the bones go below it (leg39's pelvis is at
+  // the origin and its IK motion lowers it by 1.1 m). rebuild() calls it;
+  // call it again when a motion is loaded.
+  void surveyPoses(const ModelDocument& document);
+  // The bones' box over the poses of the last survey.
+  const osg::BoundingBox& getReachBounds() const { return reachBounds_; }
 
   void setShowMarkers(bool show);
   void setShowMuscles(bool show);
@@ -60,8 +68,6 @@ class ModelScene {
   // Bones and model markers in ground at the last update (invalid when the
   // model draws nothing): what the camera fits.
   osg::BoundingBox computeModelBounds() const;
-  // The floor sits at ground's y = 0, or under the model's lowest point when
-  // the model hangs below ground (leg39's pelvis is at the origin).
   double getFloorHeight() const { return floorHeight_; }
 
  private:
@@ -75,7 +81,7 @@ class ModelScene {
   void clearModelNodes();
   void addBody(const ModelDocument& document, int body);
   void addMuscle(const ModelDocument& document, int muscle);
-  void rebuildFloor();
+  void expandByBones(const Model& model, const SimTK::State& state, osg::BoundingBox& box) const;
   void applyVisibility();
   std::vector<bool>* findItemFlags(const std::string& kind);
   osg::Node* findTagged(const std::string& kind, const std::string& name) const;
@@ -88,6 +94,7 @@ class ModelScene {
   // Per body: its transform, holding its geometry, its markers and axes.
   std::vector<osg::ref_ptr<osg::MatrixTransform>> bodyTransforms_;
   std::vector<osg::ref_ptr<osg::Group>> bodyGeometry_;
+  std::vector<osg::BoundingBox> bodyGeometryBounds_;  // in the body's frame
   std::vector<osg::ref_ptr<osg::Node>> bodyAxes_;
   std::vector<osg::ref_ptr<osg::Node>> modelMarkers_;  // by marker index
   // The user's per-item choices (ModelDocument::isItemVisible).
@@ -101,6 +108,7 @@ class ModelScene {
   MeshCache meshCache_;
   std::vector<SimTK::Vec3> polyline_;  // reused by update()
   double floorHeight_ = 0;
+  osg::BoundingBox reachBounds_;
   bool showMarkers_ = true;
   bool showMuscles_ = true;
   bool showBodyFrames_ = false;

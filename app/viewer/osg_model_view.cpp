@@ -5,26 +5,30 @@
 #include "app/document/model_document.h"
 #include "app/viewer/camera_views.h"
 #include "app/viewer/osg_conversions.h"
-#include "app/viewer/osg_widget.h"
+#include "app/viewer/osg_window.h"
 #include "app/viewer/scene_style.h"
 
 namespace kinesim {
 
 OsgModelView::OsgModelView(ModelDocument& document, QWidget* parent)
-    : ModelView(parent), document_(document), widget_(new viewer::OsgWidget(this)) {
+    : ModelView(parent), document_(document), window_(new viewer::OsgWindow) {
+  // The container owns the window and shows it inside this widget.
+  QWidget* container = QWidget::createWindowContainer(window_, this);
+  container->setFocusPolicy(Qt::ClickFocus);
+  container->setMinimumSize(64, 64);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(widget_);
-  setFocusProxy(widget_);
+  layout->addWidget(container);
+  setFocusProxy(container);
 
-  connect(widget_, &viewer::OsgWidget::viewerCreated, this, &OsgModelView::onViewerCreated);
-  connect(widget_, &viewer::OsgWidget::viewerAboutToBeDestroyed, this,
+  connect(window_, &viewer::OsgWindow::viewerCreated, this, &OsgModelView::onViewerCreated);
+  connect(window_, &viewer::OsgWindow::viewerAboutToBeDestroyed, this,
           &OsgModelView::onViewerAboutToBeDestroyed);
-  connect(widget_, &viewer::OsgWidget::aboutToRenderFrame, this, &OsgModelView::syncScene);
-  connect(widget_, &viewer::OsgWidget::framebufferResized, this,
+  connect(window_, &viewer::OsgWindow::aboutToRenderFrame, this, &OsgModelView::syncScene);
+  connect(window_, &viewer::OsgWindow::framebufferResized, this,
           &OsgModelView::onFramebufferResized);
-  connect(widget_, &viewer::OsgWidget::userInteracted, this, [this] { autoFit_ = false; });
-  connect(widget_, &viewer::OsgWidget::clicked, this, &OsgModelView::onClicked);
+  connect(window_, &viewer::OsgWindow::userInteracted, this, [this] { autoFit_ = false; });
+  connect(window_, &viewer::OsgWindow::clicked, this, &OsgModelView::onClicked);
 
   connect(&document_, &ModelDocument::modelChanged, this, [this] {
     modelDirty_ = true;
@@ -47,16 +51,17 @@ OsgModelView::OsgModelView(ModelDocument& document, QWidget* parent)
 }
 
 OsgModelView::~OsgModelView() {
-  // The GL widget's teardown calls back into this view (to save the camera):
-  // run it now, while every member is still alive, not from ~QWidget.
-  delete widget_;
-  widget_ = nullptr;
+  // The GL window's teardown calls back into this view (to save the
+  // camera): run it now, while every member is still alive, not from the
+  // container's destructor.
+  delete window_;
+  window_ = nullptr;
 }
 
-void OsgModelView::requestFrame() { widget_->update(); }
+void OsgModelView::requestFrame() { window_->update(); }
 
 void OsgModelView::onViewerCreated() {
-  viewer::SceneViewer* viewer = widget_->getSceneViewer();
+  viewer::SceneViewer* viewer = window_->getSceneViewer();
   viewer->setSceneData(scene_.getRoot());
   if (savedCamera_) {
     viewer->setCameraPose(*savedCamera_);
@@ -67,7 +72,7 @@ void OsgModelView::onViewerCreated() {
 }
 
 void OsgModelView::onViewerAboutToBeDestroyed() {
-  savedCamera_ = std::make_unique<viewer::CameraPose>(widget_->getSceneViewer()->getCameraPose());
+  savedCamera_ = std::make_unique<viewer::CameraPose>(window_->getSceneViewer()->getCameraPose());
 }
 
 void OsgModelView::onFramebufferResized() {
@@ -92,21 +97,29 @@ void OsgModelView::syncScene() {
   }
   if (markersDirty_) {
     scene_.rebuildExperimentalMarkers(document_);
+    scene_.surveyPoses(document_);
     markersDirty_ = poseDirty_ = false;
+    // A motion can carry the model far from where it stood (leg39's IK
+    // lowers it by 1.1 m): look at where it moves, from the same side.
+    if (document_.hasMotion() && window_->getSceneViewer())
+      fitCameraTo(scene_.getReachBounds(), false);
   }
   if (poseDirty_) {
     scene_.update(document_);
     poseDirty_ = false;
   }
-  if (fitPending_ && widget_->getSceneViewer()) {
+  if (fitPending_ && window_->getSceneViewer()) {
     fitCamera(fitUsesPreset_);
     fitPending_ = false;
   }
 }
 
 void OsgModelView::fitCamera(bool usePreset) {
-  viewer::SceneViewer* viewer = widget_->getSceneViewer();
-  const osg::BoundingBox box = scene_.computeModelBounds();
+  fitCameraTo(scene_.computeModelBounds(), usePreset);
+}
+
+void OsgModelView::fitCameraTo(const osg::BoundingBox& box, bool usePreset) {
+  viewer::SceneViewer* viewer = window_->getSceneViewer();
   if (!viewer || !box.valid()) return;
   osg::Vec3d direction, up;
   if (usePreset) {
@@ -132,7 +145,7 @@ void OsgModelView::setCameraPreset(CameraPreset preset) {
 void OsgModelView::fitToModel() {
   fitPending_ = true;
   // Without a viewer there is no current direction yet: the preset's.
-  fitUsesPreset_ = widget_->getSceneViewer() == nullptr;
+  fitUsesPreset_ = window_->getSceneViewer() == nullptr;
   autoFit_ = true;
   syncScene();
   requestFrame();
@@ -166,12 +179,12 @@ void OsgModelView::setSelection(const QString& kind, const QString& name) {
 }
 
 QImage OsgModelView::grabFrame() {
-  // grabFramebuffer() runs paintGL, which syncs the scene first.
-  return widget_->grabFramebuffer();
+  // The frame is drawn through paintGL, which syncs the scene first.
+  return window_->renderToImage();
 }
 
 bool OsgModelView::projectToFrame(const SimTK::Vec3& pointInGround, SimTK::Vec3& pixel) {
-  viewer::SceneViewer* viewer = widget_->getSceneViewer();
+  viewer::SceneViewer* viewer = window_->getSceneViewer();
   if (!viewer) return false;
   syncScene();
   const osg::Vec3d w = viewer->projectToWindow(viewer::toOsg(pointInGround));
@@ -180,7 +193,7 @@ bool OsgModelView::projectToFrame(const SimTK::Vec3& pointInGround, SimTK::Vec3&
 }
 
 void OsgModelView::onClicked(const QPointF& position) {
-  viewer::SceneViewer* viewer = widget_->getSceneViewer();
+  viewer::SceneViewer* viewer = window_->getSceneViewer();
   if (!viewer) return;
   syncScene();
   const std::optional<viewer::SceneTag> tag = viewer->pick(position.x(), position.y());

@@ -1,4 +1,5 @@
-// The OpenGL 3D view of a document: an OsgWidget drawing a ModelScene.
+// The OpenGL 3D view of a document: an OsgWindow (in a window container)
+// drawing a ModelScene.
 // Document signals only mark what changed and ask Qt for a repaint; the
 // scene catches up once, just before the next frame, so many changes
 // between two frames (a slider drag, a 60 Hz playback timer) cost one
@@ -16,7 +17,7 @@
 namespace kinesim {
 
 namespace viewer {
-class OsgWidget;
+class OsgWindow;
 struct CameraPose;
 }  // namespace viewer
 
@@ -35,14 +36,14 @@ class OsgModelView : public ModelView {
   void setShowFloor(bool show) override;
   void setSelection(const QString& kind, const QString& name) override;
   // Draws a fresh frame and returns it (empty before the view is first
-  // shown: the GL context does not exist yet).
+  // shown and exposed: the GL context does not exist yet).
   QImage grabFrame() override;
 
   // Where a point in ground appears in grabFrame()'s image (pixels from the
   // top left; the depth in z, 0 near to 1 far). Null before first shown.
   bool projectToFrame(const SimTK::Vec3& pointInGround, SimTK::Vec3& pixel);
-  // The GL widget (for tests and the bench: frameSwapped, sizes).
-  viewer::OsgWidget* getGLWidget() const { return widget_; }
+  // The GL window (for tests and the bench: frameSwapped, input).
+  viewer::OsgWindow* getGLWindow() const { return window_; }
 
  private:
   void onViewerCreated();
@@ -53,11 +54,12 @@ class OsgModelView : public ModelView {
   // camera fit.
   void syncScene();
   void fitCamera(bool usePreset);
+  void fitCameraTo(const osg::BoundingBox& box, bool usePreset);
   void requestFrame();
 
   ModelDocument& document_;
   viewer::ModelScene scene_;
-  viewer::OsgWidget* widget_ = nullptr;
+  viewer::OsgWindow* window_ = nullptr;  // owned by its container
   bool modelDirty_ = true;
   bool markersDirty_ = false;
   bool poseDirty_ = false;

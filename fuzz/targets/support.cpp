@@ -31,15 +31,15 @@ void reportFinding(const char* target, const std::string& what) {
 }
 
 void checkMessage(const char* target, const std::string& message,
-                  std::initializer_list<const char*> fileNames) {
+                  const std::vector<std::string>& fileNames) {
   check(!message.empty(), target, "a kinesim::Error with an empty message");
   check(message.size() <= kMaxMessageLength, target,
         "an error message of " + std::to_string(message.size()) +
             " characters (garbage echoed?): " + message.substr(0, 300) + "...");
-  for (const char* name : fileNames)
+  for (const std::string& name : fileNames)
     if (message.find(name) != std::string::npos) return;
   std::string names;
-  for (const char* name : fileNames) names += std::string(names.empty() ? "" : ", ") + name;
+  for (const std::string& name : fileNames) names += (names.empty() ? "" : ", ") + name;
   reportFinding(target, "the error message names none of the files (" + names + "): " + message);
 }
 

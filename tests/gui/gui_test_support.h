@@ -12,6 +12,8 @@
 #include <memory>
 #include <string>
 
+#include "app/panels/messages_panel.h"
+#include "app/shell/file_controller.h"
 #include "app/shell/main_window.h"
 #include "support/test_paths.h"
 

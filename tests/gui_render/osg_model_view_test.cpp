@@ -9,7 +9,7 @@
 #include <cmath>
 
 #include "app/viewer/osg_model_view.h"
-#include "app/viewer/osg_widget.h"
+#include "app/viewer/osg_window.h"
 #include "core/kinematics/kinematics.h"
 #include "core/muscles/geometry_path.h"
 #include "gui_render/render_support.h"
@@ -51,6 +51,7 @@ class OsgModelViewTest : public ::testing::Test {
     view_->resize(kWidth, kHeight);
     view_->show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(view_.get()));
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(glView_->getGLWindow()));
   }
 
   QImage capture(const std::string& name) {
@@ -287,7 +288,7 @@ TEST_F(OsgModelViewTest, ClickPicksBoneAndMarker) {
   view_->setCameraPreset(CameraPreset::Front);
   const QImage frame = capture("leg39_pick");
   QSignalSpy spy(view_.get(), &ModelView::picked);
-  QWidget* gl = glView_->getGLWidget();
+  QWindow* gl = glView_->getGLWindow();
 
   const QPoint femur = project(getFemurShaft());
   ASSERT_TRUE(test::isBone(frame.pixel(femur))) << describePixel(frame, femur);
@@ -317,7 +318,7 @@ TEST_F(OsgModelViewTest, ClickPicksBoneAndMarker) {
 // frame and then the view is idle again.
 TEST_F(OsgModelViewTest, DrawsOnlyWhenSomethingChanges) {
   QTest::qWait(200);  // let the first frames settle
-  QSignalSpy frames(glView_->getGLWidget(), &viewer::OsgWidget::aboutToRenderFrame);
+  QSignalSpy frames(glView_->getGLWindow(), &viewer::OsgWindow::aboutToRenderFrame);
   QTest::qWait(300);
   EXPECT_EQ(frames.count(), 0);
   const int knee = document_->getModel().getDescription().findCoordinate("knee_angle_r");

@@ -47,17 +47,18 @@ ForwardResults runReferenceCase(const Case& c) {
 
 void checkAgainstOpenSim(const Case& c) {
   const ForwardResults ours = runReferenceCase(c);
-  const Table reference =
-      readStorage(test::getSharedPath("reference/" + c.folder + "/opensim_results/" + c.statesFile));
+  const Table reference = readStorage(
+      test::getSharedPath("reference/" + c.folder + "/opensim_results/" + c.statesFile));
   ASSERT_EQ(ours.states.getLabels(), reference.getLabels());
   EXPECT_EQ(ours.states.getName(), reference.getName());
   EXPECT_DOUBLE_EQ(ours.states.getTimes().front(), reference.getTimes().front());
   EXPECT_DOUBLE_EQ(ours.states.getTimes().back(), reference.getTimes().back());
-  std::printf("%s: %d rows (OpenSim %d), %ld steps taken / %ld attempted, %ld derivative "
-              "evaluations, %.1f ms\n",
-              c.setup.c_str(), ours.states.getNumRows(), reference.getNumRows(),
-              ours.statistics.stepsTaken, ours.statistics.stepsAttempted,
-              ours.statistics.derivativeEvaluations, ours.integrationSeconds * 1e3);
+  std::printf(
+      "%s: %d rows (OpenSim %d), %ld steps taken / %ld attempted, %ld derivative "
+      "evaluations, %.1f ms\n",
+      c.setup.c_str(), ours.states.getNumRows(), reference.getNumRows(), ours.statistics.stepsTaken,
+      ours.statistics.stepsAttempted, ours.statistics.derivativeEvaluations,
+      ours.integrationSeconds * 1e3);
   for (const std::string& label : kAngles) {
     const test::ColumnDifference d = test::compareColumn(ours.states, reference, label, kDeg);
     std::printf("  %-40s max |ours - OpenSim| = %.5f deg at t = %.4f; end %.4f vs %.4f deg\n",

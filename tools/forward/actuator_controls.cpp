@@ -57,8 +57,7 @@ ActuatorControls::ActuatorControls(const Model& model, std::vector<LoadedControl
       for (const Actuator& a : actuators_) known += (known.empty() ? "" : ", ") + a.name;
       const bool described = m.findMuscle(c.getActuatorName()) >= 0;
       throw Error(s.path + ": control '" + c.name + "' names " +
-                  (described ? "a muscle Kinesim does not simulate ('" + c.getActuatorName() +
-                                   "')"
+                  (described ? "a muscle Kinesim does not simulate ('" + c.getActuatorName() + "')"
                              : "no actuator of the model") +
                   ". The model's actuators: " + (known.empty() ? "none" : known) + ".");
     }
@@ -103,8 +102,8 @@ int ActuatorControls::warnOutOfRange(double t0, double t1) const {
       ++warnings;
       const bool below = low < a.low;
       log::warn(sets_[s.set].path + ": control '" + c.name + "' reaches " +
-                xml::formatNumber(below ? low : high) + " at t = " +
-                xml::formatNumber(below ? tLow : tHigh) + " s, outside [" +
+                xml::formatNumber(below ? low : high) +
+                " at t = " + xml::formatNumber(below ? tLow : tHigh) + " s, outside [" +
                 xml::formatNumber(a.low) + ", " + xml::formatNumber(a.high) +
                 "]; it is used as it is (OpenSim does not clamp controls in forward dynamics).");
     }

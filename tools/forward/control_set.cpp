@@ -72,8 +72,9 @@ std::vector<ControlLinearNode> readNodes(const xml::Document& d, const tinyxml2:
   if (!list) return nodes;
   for (const tinyxml2::XMLElement* e : xml::getChildren(list)) {
     if (std::string(e->Name()) != "ControlLinearNode")
-      xml::fail(d, e, "is not a <ControlLinearNode>; <" + std::string(element) +
-                          "> of ControlLinear '" + controlName + "' holds only those.");
+      xml::fail(d, e,
+                "is not a <ControlLinearNode>; <" + std::string(element) + "> of ControlLinear '" +
+                    controlName + "' holds only those.");
     ControlLinearNode node;
     node.t = xml::readDouble(d, e, "t", 0.0);
     node.value = xml::readDouble(d, e, "value", 0.0);

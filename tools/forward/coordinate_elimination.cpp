@@ -105,8 +105,8 @@ CoordinateElimination::CoordinateElimination(const ModelDescription& m) {
   std::string unused;
   for (int k : orderCouplers(m, unused)) {
     const CouplerDescription& cp = m.couplers[k];
-    couplers_.push_back({cp.dependentCoordinate, cp.independentCoordinates, cp.function,
-                         cp.scaleFactor});
+    couplers_.push_back(
+        {cp.dependentCoordinate, cp.independentCoordinates, cp.function, cp.scaleFactor});
   }
 }
 

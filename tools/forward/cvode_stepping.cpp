@@ -90,7 +90,8 @@ ForwardIntegrationStatistics integrateWithCvode(ForwardSystem& system,
                                     ") steps between two reports",
                                 "");
     }
-    if (ode->handleStep(t, y.data()) == cvode::StepAction::Modified) integ->reinitialize(t, y.data());
+    if (ode->handleStep(t, y.data()) == cvode::StepAction::Modified)
+      integ->reinitialize(t, y.data());
     lastTime = t;
     lastY = y;
     if (everyStep) {

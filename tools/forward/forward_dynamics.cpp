@@ -33,8 +33,7 @@ void checkSupportedSettings(const ForwardSettings& s) {
                 "to the model file instead.");
   if (!s.externalLoadsFile.empty())
     throw Error(where + ": external_loads_file is not supported by Kinesim's forward tool yet.");
-  if (s.useSpecifiedDt)
-    throw Error(where + ": use_specified_dt is not supported; leave it false.");
+  if (s.useSpecifiedDt) throw Error(where + ": use_specified_dt is not supported; leave it false.");
   if (!s.unsupportedControllers.empty()) {
     std::string list;
     for (const std::string& c : s.unsupportedControllers) list += "\n  " + c;
@@ -73,9 +72,10 @@ SimTK::State projectInitialState(const Model& model, const SimTK::State& s, doub
   try {
     integ.initialize(s);
   } catch (const std::exception& e) {
-    throw Error("Forward dynamics: the initial state could not be projected onto the model's "
-                "constraints at t = " +
-                xml::formatNumber(s.getTime()) + " s (" + e.what() + ").");
+    throw Error(
+        "Forward dynamics: the initial state could not be projected onto the model's "
+        "constraints at t = " +
+        xml::formatNumber(s.getTime()) + " s (" + e.what() + ").");
   }
   return integ.getState();
 }
@@ -153,9 +153,10 @@ ForwardResults run(const ForwardSettings& settings, Model& model, const Progress
     results.statesDegrees = makeStatesDegreesTable(layout, results.states);
     if (!options.keepPartialResults) return std::string();
     const std::vector<std::string> paths = writeForwardPartialResults(settings, results);
-    return " The " + std::to_string(results.states.getNumRows()) + " rows computed (t = " +
-           xml::formatNumber(t0) + " to " + xml::formatNumber(results.states.getTimes().back()) +
-           " s) are in " + paths[0] + " and " + paths[1] + ".";
+    return " The " + std::to_string(results.states.getNumRows()) +
+           " rows computed (t = " + xml::formatNumber(t0) + " to " +
+           xml::formatNumber(results.states.getTimes().back()) + " s) are in " + paths[0] +
+           " and " + paths[1] + ".";
   };
 
   log::info(toolName + ": integrating from t = " + xml::formatNumber(t0) + " s to " +

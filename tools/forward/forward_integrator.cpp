@@ -33,8 +33,8 @@ std::string diagnose(ForwardSystem& system, cvode::OdeSystem& ode, double t, con
 
 void throwIntegrationFailure(const std::string& method, double t, const std::string& what,
                              const std::string& diagnosis) {
-  std::string message = "Forward dynamics: the " + method + " integrator failed at t = " +
-                        xml::formatNumber(t) + " s: " + what;
+  std::string message = "Forward dynamics: the " + method +
+                        " integrator failed at t = " + xml::formatNumber(t) + " s: " + what;
   if (!diagnosis.empty()) message += "; at that time " + diagnosis;
   message += ".";
   throw ForwardIntegrationError(message, t);
@@ -110,8 +110,8 @@ ForwardIntegrationStatistics integrateWithSimbody(ForwardSystem& system,
       detail::throwIntegrationFailure(
           method, integ->getTime(),
           "it took more than maximum_number_of_integrator_steps (" +
-              std::to_string(options.internalStepLimit) + ") steps without reaching t = " +
-              xml::formatNumber(target) + " s",
+              std::to_string(options.internalStepLimit) +
+              ") steps without reaching t = " + xml::formatNumber(target) + " s",
           "");
     const SimTK::State& s = integ->getState();
     const double t = s.getTime();

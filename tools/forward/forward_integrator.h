@@ -43,8 +43,7 @@ struct ForwardIntegrationStatistics {
 // the state variable that went wrong.
 class ForwardIntegrationError : public Error {
  public:
-  ForwardIntegrationError(const std::string& message, double time)
-      : Error(message), time_(time) {}
+  ForwardIntegrationError(const std::string& message, double time) : Error(message), time_(time) {}
   double getTime() const { return time_; }
 
  private:

@@ -27,8 +27,8 @@ struct ForwardResults {
 
   ForwardIntegrationStatistics statistics;
   ForwardFormulation formulation = ForwardFormulation::Independent;
-  bool complete = false;           // false: cancelled or failed (a partial run)
-  double integrationSeconds = 0;   // wall-clock time of the integration alone
+  bool complete = false;          // false: cancelled or failed (a partial run)
+  double integrationSeconds = 0;  // wall-clock time of the integration alone
 };
 
 // Empty tables with the labels and names of a run's outputs.

@@ -47,9 +47,9 @@ const std::set<std::string>& getKnownElements() {
 // Elements OpenSim keeps for old setups and ignores for this tool (or that
 // only matter when empty, like the external-loads helpers): no warning.
 const std::set<std::string>& getIgnoredElements() {
-  static const std::set<std::string> ignored = {
-      "defaults", "external_loads_model_kinematics_file",
-      "lowpass_cutoff_frequency_for_load_kinematics", "output_model_file"};
+  static const std::set<std::string> ignored = {"defaults", "external_loads_model_kinematics_file",
+                                                "lowpass_cutoff_frequency_for_load_kinematics",
+                                                "output_model_file"};
   return ignored;
 }
 
@@ -77,8 +77,8 @@ ForwardFormulation parseFormulation(const xml::Document& d, const tinyxml2::XMLE
 void readControllers(const xml::Document& d, const tinyxml2::XMLElement* tool, ForwardSettings& s) {
   const tinyxml2::XMLElement* set = xml::findChild(tool, "ControllerSet");
   const tinyxml2::XMLElement* objects = set ? xml::findChild(set, "objects") : nullptr;
-  for (const tinyxml2::XMLElement* e : objects ? xml::getChildren(objects)
-                                               : std::vector<const tinyxml2::XMLElement*>()) {
+  for (const tinyxml2::XMLElement* e :
+       objects ? xml::getChildren(objects) : std::vector<const tinyxml2::XMLElement*>()) {
     const std::string type = e->Name();
     if (type != "ControlSetController") {
       s.unsupportedControllers.push_back(type + " '" + xml::getName(e) + "' (" +
@@ -123,9 +123,9 @@ ForwardSettings readFromDocument(const xml::Document& d) {
   const tinyxml2::XMLElement* tool = root;
   if (std::string(root->Name()) == "OpenSimDocument") tool = xml::findChild(root, kToolElement);
   if (!tool || std::string(tool->Name()) != kToolElement)
-    xml::fail(d, root,
-              std::string("holds no <") + kToolElement +
-                  ">; this is not a forward dynamics setup file.");
+    xml::fail(
+        d, root,
+        std::string("holds no <") + kToolElement + ">; this is not a forward dynamics setup file.");
 
   ForwardSettings s;
   const std::string name = xml::getName(tool);
@@ -148,8 +148,8 @@ ForwardSettings readFromDocument(const xml::Document& d) {
   s.solveForEquilibriumForAuxiliaryStates =
       xml::readBool(d, tool, "solve_for_equilibrium_for_auxiliary_states",
                     s.solveForEquilibriumForAuxiliaryStates);
-  s.maximumNumberOfIntegratorSteps = xml::readInt(d, tool, "maximum_number_of_integrator_steps",
-                                                  s.maximumNumberOfIntegratorSteps);
+  s.maximumNumberOfIntegratorSteps =
+      xml::readInt(d, tool, "maximum_number_of_integrator_steps", s.maximumNumberOfIntegratorSteps);
   if (s.maximumNumberOfIntegratorSteps <= 0)
     xml::fail(d, xml::findChild(tool, "maximum_number_of_integrator_steps"), "must be positive.");
   s.maximumIntegratorStepSize =

@@ -90,8 +90,10 @@ class FullOde : public cvode::OdeSystem {
     load(t, y);
     model_.getSystem().realize(state_, SimTK::Stage::Velocity);
     double worst = 0;
-    for (int i = 0; i < state_.getNQErr(); ++i) worst = std::max(worst, std::fabs(state_.getQErr()[i]));
-    for (int i = 0; i < state_.getNUErr(); ++i) worst = std::max(worst, std::fabs(state_.getUErr()[i]));
+    for (int i = 0; i < state_.getNQErr(); ++i)
+      worst = std::max(worst, std::fabs(state_.getQErr()[i]));
+    for (int i = 0; i < state_.getNUErr(); ++i)
+      worst = std::max(worst, std::fabs(state_.getUErr()[i]));
     if (!(worst > threshold_)) return cvode::StepAction::Continue;
     model_.getSystem().project(state_, accuracy_);
     const SimTK::Vector& projected = state_.getY();
@@ -172,9 +174,10 @@ std::unique_ptr<ForwardSystem> makeForwardSystem(Model& model, const ActuatorCon
   if (formulation == ForwardFormulation::Independent) {
     const std::string why = IndependentDynamics::findUnsupportedReason(model);
     if (why.empty()) return std::make_unique<IndependentForwardSystem>(model, controls, initial);
-    log::info("Integrating every coordinate with Simbody's constraint projection (the full "
-              "formulation): the free-coordinate one cannot run this model because " +
-              why + ".");
+    log::info(
+        "Integrating every coordinate with Simbody's constraint projection (the full "
+        "formulation): the free-coordinate one cannot run this model because " +
+        why + ".");
   }
   return std::make_unique<FullForwardSystem>(model, initial);
 }

@@ -1,7 +1,7 @@
 #include "tools/forward/independent_dynamics.h"
 
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "core/error.h"

@@ -44,9 +44,8 @@ int findStateColumn(const std::vector<std::string>& labels, const std::string& s
   const std::string last = back == std::string::npos ? statePath : statePath.substr(back + 1);
   found = findLabel(labels, last);
   if (found >= 0) return found;
-  const std::string owner = prefix.substr(prefix.rfind('/') == std::string::npos
-                                              ? 0
-                                              : prefix.rfind('/') + 1);
+  const std::string owner =
+      prefix.substr(prefix.rfind('/') == std::string::npos ? 0 : prefix.rfind('/') + 1);
   if (last == "value") return findLabel(labels, owner);
   if (last == "speed") return findLabel(labels, owner + "_u");
   return findLabel(labels, owner + "." + last);
@@ -90,8 +89,7 @@ void equilibrateFiberLengths(const Model& model, SimTK::State& s, const std::vec
 }
 
 InitialState makeInitialState(const Model& model, const StateLayout& layout, const Table* states,
-                              const std::string& statesPath, double initialTime,
-                              bool equilibrate) {
+                              const std::string& statesPath, double initialTime, bool equilibrate) {
   const ModelDescription& m = model.getDescription();
   InitialState init;
   init.state = model.getDefaultState();
@@ -126,8 +124,8 @@ InitialState makeInitialState(const Model& model, const StateLayout& layout, con
       const double value = states->getValue(init.row, col);
       if (!std::isfinite(value))
         throw Error(statesPath + ": column '" + states->getLabels()[col] + "' (state " + v.path +
-                    ") is " + xml::formatNumber(value) + " at t = " +
-                    xml::formatNumber(init.time) + " s; initial states must be finite.");
+                    ") is " + xml::formatNumber(value) + " at t = " + xml::formatNumber(init.time) +
+                    " s; initial states must be finite.");
       if (v.kind == StateKind::Value && m.coordinates[v.index].locked) {
         const double lockValue = m.coordinates[v.index].defaultValue;
         if (value != lockValue)
@@ -155,7 +153,8 @@ InitialState makeInitialState(const Model& model, const StateLayout& layout, con
     musclesToEquilibrate.clear();
     for (int mu = 0; mu < model.getNumMuscles(); ++mu) musclesToEquilibrate.push_back(mu);
   }
-  if (!musclesToEquilibrate.empty()) equilibrateFiberLengths(model, init.state, musclesToEquilibrate);
+  if (!musclesToEquilibrate.empty())
+    equilibrateFiberLengths(model, init.state, musclesToEquilibrate);
   return init;
 }
 

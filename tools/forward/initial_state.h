@@ -46,7 +46,8 @@ struct StateColumnMatch {
 
 // The column (index into labels) OpenSim's rules pick for a state path, or -1.
 int findStateColumn(const std::vector<std::string>& labels, const std::string& statePath);
-StateColumnMatch matchStateColumns(const StateLayout& layout, const std::vector<std::string>& labels);
+StateColumnMatch matchStateColumns(const StateLayout& layout,
+                                   const std::vector<std::string>& labels);
 
 struct InitialState {
   SimTK::State state;  // the model's state at `time`, not yet projected onto the constraints

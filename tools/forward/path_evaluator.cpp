@@ -71,8 +71,8 @@ void PathEvaluator::calcLengthAndSpeed(const TreeDynamics& tree, const double* q
   }
 }
 
-void PathEvaluator::addForces(const TreeDynamics& tree, const double* C,
-                              double tension, double* rhs) const {
+void PathEvaluator::addForces(const TreeDynamics& tree, const double* C, double tension,
+                              double* rhs) const {
   const int ni = tree.getNumIndependent();
   // A moving point pulled by F also pushes on its coordinates:
   // (R_GF dr_F/dq_c) . F on q_c, then through C onto θ.

@@ -29,17 +29,16 @@ class PathEvaluator {
                           double& length, double& speed);
   // Adds the generalized forces (in θ) of `tension` along the path as last
   // computed. C is the coupling matrix (coordinates x θ, row-major).
-  void addForces(const TreeDynamics& tree, const double* C, double tension,
-                 double* rhs) const;
+  void addForces(const TreeDynamics& tree, const double* C, double tension, double* rhs) const;
 
  private:
   struct Point {
     PathPointType type = PathPointType::Fixed;
     int body = 0;
     fd::Frame X_BF;
-    fd::V3 location;       // in the frame
+    fd::V3 location;        // in the frame
     fd::V3 locationInBody;  // fixed and conditional points
-    int coordinate = -1;  // Conditional
+    int coordinate = -1;    // Conditional
     double rangeMin = 0, rangeMax = 0;
     FunctionPtr functions[3];  // Moving
     int coordinates[3] = {-1, -1, -1};

@@ -106,8 +106,8 @@ inline V3 transposeTimes(const M33& a, const V3& v) {
 }
 
 inline bool isIdentity(const M33& a) {
-  return a.m[0] == 1 && a.m[1] == 0 && a.m[2] == 0 && a.m[3] == 0 && a.m[4] == 1 &&
-         a.m[5] == 0 && a.m[6] == 0 && a.m[7] == 0 && a.m[8] == 1;
+  return a.m[0] == 1 && a.m[1] == 0 && a.m[2] == 0 && a.m[3] == 0 && a.m[4] == 1 && a.m[5] == 0 &&
+         a.m[6] == 0 && a.m[7] == 0 && a.m[8] == 1;
 }
 
 // A rigid transform: x_G = R x + p.

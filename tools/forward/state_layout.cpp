@@ -15,8 +15,8 @@ StateLayout::StateLayout(const Model& model) : model_(model) {
     const std::string path = m.muscles[mu].getPath();
     variables_.push_back(
         {StateKind::Activation, mu, path + "/activation", m.muscles[mu].name + ".activation"});
-    variables_.push_back({StateKind::FiberLength, mu, path + "/fiber_length",
-                          m.muscles[mu].name + ".fiber_length"});
+    variables_.push_back(
+        {StateKind::FiberLength, mu, path + "/fiber_length", m.muscles[mu].name + ".fiber_length"});
   }
 }
 

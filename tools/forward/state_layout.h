@@ -20,10 +20,10 @@ enum class StateKind { Value, Speed, Activation, FiberLength };
 
 struct StateVariable {
   StateKind kind = StateKind::Value;
-  int index = -1;            // coordinate (Value, Speed) or muscle (Activation, FiberLength)
-  std::string path;          // OpenSim 4: /jointset/<joint>/<coordinate>/value
-  std::string legacyName;    // pre-4.0: <coordinate>, <coordinate>_u, <muscle>.activation
-  bool isRotational = false; // converted to degrees in *_states_degrees.mot
+  int index = -1;             // coordinate (Value, Speed) or muscle (Activation, FiberLength)
+  std::string path;           // OpenSim 4: /jointset/<joint>/<coordinate>/value
+  std::string legacyName;     // pre-4.0: <coordinate>, <coordinate>_u, <muscle>.activation
+  bool isRotational = false;  // converted to degrees in *_states_degrees.mot
 };
 
 class StateLayout {

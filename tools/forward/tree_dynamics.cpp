@@ -193,8 +193,8 @@ void TreeDynamics::calcKinematics(const double* q, const double* qdot, const dou
         j.cachedR_FM = M33::fromAngleAxis(s[0], j.axes[0].direction) *
                        M33::fromAngleAxis(s[1], j.axes[1].direction) *
                        M33::fromAngleAxis(s[2], j.axes[2].direction);
-        j.cachedP_FM = s[3] * j.axes[3].direction + s[4] * j.axes[4].direction +
-                       s[5] * j.axes[5].direction;
+        j.cachedP_FM =
+            s[3] * j.axes[3].direction + s[4] * j.axes[4].direction + s[5] * j.axes[5].direction;
         for (size_t k = 0; k < j.coordinates.size(); ++k) j.cachedQ[k] = q[j.coordinates[k]];
         j.cached = true;
       }

@@ -78,17 +78,17 @@ class TreeDynamics {
     FunctionPtr function;       // null: the constant 0
     bool constant = true;       // s never changes (null or Constant): s = value
     double value = 0;
-    int numArguments = 0;       // arguments the function reads
+    int numArguments = 0;                         // arguments the function reads
     int arguments[6] = {-1, -1, -1, -1, -1, -1};  // model coordinate indices
-    bool linear = false;        // s = slope * q[arguments[0]] + offset (Pin, Slider,
-    double slope = 1;           // and a CustomJoint axis's LinearFunction of one coordinate)
+    bool linear = false;  // s = slope * q[arguments[0]] + offset (Pin, Slider,
+    double slope = 1;     // and a CustomJoint axis's LinearFunction of one coordinate)
     double offset = 0;
   };
   struct Joint {
     int inboard = 0;
     int outboard = 0;
-    fd::Frame X_PF;  // F in the inboard body
-    fd::Frame X_MB;  // the outboard body in M (X_BM⁻¹)
+    fd::Frame X_PF;             // F in the inboard body
+    fd::Frame X_MB;             // the outboard body in M (X_BM⁻¹)
     bool identityR_PF = false;  // OpenSim's offset frames are often unrotated
     bool identityR_MB = false;
     Axis axes[6];
@@ -104,17 +104,17 @@ class TreeDynamics {
   };
   struct Body {
     double mass = 0;
-    bool moves = false;         // some free or coupled coordinate moves it
-    fd::V3 massCenter;          // in the body
-    fd::M33 centralInertia;     // about the mass center, body axes
-    fd::M33 R;                  // R_GB
-    fd::V3 p, w, v;             // origin, angular velocity, origin velocity
-    fd::V3 alpha, a;            // accelerations at θ̈ = 0
+    bool moves = false;      // some free or coupled coordinate moves it
+    fd::V3 massCenter;       // in the body
+    fd::M33 centralInertia;  // about the mass center, body axes
+    fd::M33 R;               // R_GB
+    fd::V3 p, w, v;          // origin, angular velocity, origin velocity
+    fd::V3 alpha, a;         // accelerations at θ̈ = 0
   };
 
-  void evaluateAxis(const Axis& axis, const double* q, const double* qdot,
-                    const double* qddotBias, const double* C, double& s, double& sdot,
-                    double& sddot, double* sdotColumns) const;
+  void evaluateAxis(const Axis& axis, const double* q, const double* qdot, const double* qddotBias,
+                    const double* C, double& s, double& sdot, double& sddot,
+                    double* sdotColumns) const;
 
   int ni_ = 0;
   std::vector<Joint> joints_;  // tree order

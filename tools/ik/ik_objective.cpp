@@ -32,7 +32,7 @@ InverseKinematicsObjective::InverseKinematicsObjective(const Model& model,
   const size_t nc = roles_.size(), nv = getNumVariables();
   hessianQ_.assign(nc * nc, 0.0);
   gradientQ_.assign(nc, 0.0);
-  if (eliminate_) curvatureQ_.assign(nc * nv * nv, 0.0);
+  if (!eliminationOrder_.empty()) curvatureQ_.assign(nc * nv * nv, 0.0);
 }
 
 void InverseKinematicsObjective::buildVariables(const Model& model) {
@@ -61,7 +61,14 @@ void InverseKinematicsObjective::buildVariables(const Model& model) {
     }
   }
 
-  std::vector<Coupler> pending;
+  // Couplers whose dependent coordinate is computed from its independents:
+  // all of them with Infinity (the constraint holds exactly); with a finite
+  // weight those whose dependent is otherwise free, as "coupler value +
+  // deviation δ" with δ a variable, so the penalty w·½δ² is exactly
+  // quadratic and the stiff direction needs no curvature (a plain
+  // parametrization makes Gauss–Newton crawl along the curved coupler as w
+  // grows). A clamped, locked or prescribed dependent keeps the plain form.
+  const bool penalty = !eliminate_ && problem_.constraintWeight > 0;
   for (const CouplerDescription& cp : m.couplers) {
     if (!cp.enforced) continue;
     Coupler k;
@@ -72,47 +79,55 @@ void InverseKinematicsObjective::buildVariables(const Model& model) {
     if (static_cast<int>(k.independents.size()) > kMaxCouplerArguments)
       throw Error(m.sourcePath + ": the coupler '" + cp.name + "' has more than " +
                   std::to_string(kMaxCouplerArguments) + " independent coordinates.");
+    const CoordinateDescription& dep = m.coordinates[k.dependent];
     if (eliminate_) {
-      const std::string& dep = m.coordinates[k.dependent].name;
       if (roles_[k.dependent] != Role::Variable)
         throw Error(m.sourcePath + ": with constraint_weight Infinity, the coupler '" + cp.name +
-                    "' would have to move '" + dep +
+                    "' would have to move '" + dep.name +
                     "', which is locked, prescribed or coupled twice; Kinesim holds couplers "
                     "exactly only when their dependent coordinate is otherwise free. Use a "
                     "finite constraint_weight (e.g. 20) for this model.");
-      roles_[k.dependent] = Role::Dependent;
-      if (m.coordinates[k.dependent].clamped)
-        log::warn(m.sourcePath + ": '" + dep +
+      if (dep.clamped)
+        log::warn(m.sourcePath + ": '" + dep.name +
                   "' is clamped and follows a coupler; with constraint_weight Infinity its "
                   "range is not enforced.");
+      k.eliminated = true;
+    } else if (penalty && roles_[k.dependent] == Role::Variable && !dep.clamped && !dep.locked &&
+               !prescribedFunctions_[k.dependent]) {
+      k.eliminated = true;
     }
-    pending.push_back(std::move(k));
+    if (k.eliminated) roles_[k.dependent] = Role::Dependent;
+    couplers_.push_back(std::move(k));
   }
   // Dependency order, so a coupler whose independent is itself dependent
   // comes after the coupler that sets it.
-  if (eliminate_) {
-    std::vector<bool> known(nc);
+  {
+    std::vector<bool> known(nc), placed(couplers_.size(), false);
     for (int c = 0; c < nc; ++c) known[c] = roles_[c] != Role::Dependent;
-    while (!pending.empty()) {
-      bool progress = false;
-      for (size_t i = 0; i < pending.size(); ++i) {
-        const Coupler& k = pending[i];
-        const bool ready = std::all_of(k.independents.begin(), k.independents.end(),
-                                       [&](int c) { return known[c]; });
-        if (!ready) continue;
+    for (bool progress = true; progress;) {
+      progress = false;
+      for (size_t i = 0; i < couplers_.size(); ++i) {
+        const Coupler& k = couplers_[i];
+        if (!k.eliminated || placed[i]) continue;
+        if (!std::all_of(k.independents.begin(), k.independents.end(),
+                         [&](int c) { return known[c]; }))
+          continue;
         known[k.dependent] = true;
-        couplers_.push_back(k);
-        pending.erase(pending.begin() + static_cast<long>(i));
+        placed[i] = true;
+        eliminationOrder_.push_back(static_cast<int>(i));
         progress = true;
-        break;
       }
-      if (!progress)
+    }
+    for (size_t i = 0; i < couplers_.size(); ++i) {
+      Coupler& k = couplers_[i];
+      if (!k.eliminated || placed[i]) continue;
+      if (eliminate_)
         throw Error(m.sourcePath +
                     ": the couplers depend on each other in a cycle; with constraint_weight "
                     "Infinity Kinesim cannot hold them. Use a finite constraint_weight.");
+      k.eliminated = false;  // a cycle: keep the plain form
+      roles_[k.dependent] = Role::Variable;
     }
-  } else {
-    couplers_ = std::move(pending);
   }
 
   variableIndex_.assign(nc, -1);
@@ -124,6 +139,13 @@ void InverseKinematicsObjective::buildVariables(const Model& model) {
     lower_.push_back(cd.clamped ? cd.rangeMin : -SimTK::Infinity);
     upper_.push_back(cd.clamped ? cd.rangeMax : SimTK::Infinity);
   }
+  for (int i : eliminationOrder_) {
+    if (eliminate_) continue;
+    couplers_[i].offsetVariable = static_cast<int>(variableCoordinates_.size());
+    variableCoordinates_.push_back(couplers_[i].dependent);
+    lower_.push_back(-SimTK::Infinity);
+    upper_.push_back(SimTK::Infinity);
+  }
   const int nv = getNumVariables();
   dqdx_.assign(static_cast<size_t>(nc) * nv, 0.0);
   for (int c = 0; c < nc; ++c)
@@ -131,9 +153,8 @@ void InverseKinematicsObjective::buildVariables(const Model& model) {
 
   numResiduals_ =
       3 * static_cast<int>(problem_.markers.size()) + static_cast<int>(problem_.coordinateGoals.size());
-  const double wc = problem_.constraintWeight;
-  if (!eliminate_ && wc > 0) {
-    constraintScale_ = std::sqrt(wc);
+  if (penalty) {
+    constraintScale_ = std::sqrt(problem_.constraintWeight);
     for (int c = 0; c < nc; ++c) {
       if (roles_[c] != Role::Variable) continue;
       if (m.coordinates[c].locked) lockRows_.push_back(c);
@@ -171,24 +192,35 @@ void InverseKinematicsObjective::expandVariables(const double* x, double* q) con
   const int nc = static_cast<int>(roles_.size());
   for (int c = 0; c < nc; ++c)
     q[c] = variableIndex_[c] >= 0 ? x[variableIndex_[c]] : fixedValues_[c];
-  if (!eliminate_) return;
   double args[kMaxCouplerArguments];
-  for (const Coupler& k : couplers_) {
-    for (size_t i = 0; i < k.independents.size(); ++i) args[i] = q[k.independents[i]];
-    q[k.dependent] = k.scale * k.function->calcValue(args);
+  for (int i : eliminationOrder_) {
+    const Coupler& k = couplers_[i];
+    for (size_t a = 0; a < k.independents.size(); ++a) args[a] = q[k.independents[a]];
+    q[k.dependent] = k.scale * k.function->calcValue(args) +
+                     (k.offsetVariable >= 0 ? x[k.offsetVariable] : 0.0);
   }
 }
 
 void InverseKinematicsObjective::extractVariables(const double* q, double* x) const {
-  for (size_t v = 0; v < variableCoordinates_.size(); ++v) x[v] = q[variableCoordinates_[v]];
+  for (int c = 0; c < static_cast<int>(variableIndex_.size()); ++c)
+    if (variableIndex_[c] >= 0) x[variableIndex_[c]] = q[c];
+  // Deviations from the couplers, at the pose as given.
+  double args[kMaxCouplerArguments];
+  for (int i : eliminationOrder_) {
+    const Coupler& k = couplers_[i];
+    if (k.offsetVariable < 0) continue;
+    for (size_t a = 0; a < k.independents.size(); ++a) args[a] = q[k.independents[a]];
+    x[k.offsetVariable] = q[k.dependent] - k.scale * k.function->calcValue(args);
+  }
 }
 
 void InverseKinematicsObjective::calcCoordinates(const double* x, bool withDerivatives) {
   expandVariables(x, q_.data());
-  if (!eliminate_ || !withDerivatives) return;
+  if (eliminationOrder_.empty() || !withDerivatives) return;
   const int nv = getNumVariables();
   double args[kMaxCouplerArguments];
-  for (const Coupler& k : couplers_) {
+  for (int c : eliminationOrder_) {
+    const Coupler& k = couplers_[c];
     const int na = static_cast<int>(k.independents.size());
     for (int i = 0; i < na; ++i) args[i] = q_[k.independents[i]];
     double* row = &dqdx_[static_cast<size_t>(k.dependent) * nv];
@@ -198,6 +230,7 @@ void InverseKinematicsObjective::calcCoordinates(const double* x, bool withDeriv
       const double* src = &dqdx_[static_cast<size_t>(k.independents[i]) * nv];
       for (int v = 0; v < nv; ++v) row[v] += d * src[v];
     }
+    if (k.offsetVariable >= 0) row[k.offsetVariable] += 1;
   }
 }
 
@@ -383,14 +416,14 @@ bool InverseKinematicsObjective::addSecondOrderTerm(double* H) {
     }
   }
 
-  if (!eliminate_) {
+  if (eliminationOrder_.empty()) {
     for (int a = 0; a < nv; ++a)
       for (int b = 0; b < nv; ++b)
         H[a * nv + b] += hessianQ_[variableCoordinates_[a] * nc + variableCoordinates_[b]];
     return true;
   }
 
-  // Infinity: Qᵀ H_q Q + Σ_c (∂½‖r‖²/∂q_c) ∂²q_c/∂x², Q = ∂q/∂x.
+  // Computed dependents: Qᵀ H_q Q + Σ_c (∂½‖r‖²/∂q_c) ∂²q_c/∂x², Q = ∂q/∂x.
   for (int c = 0; c < nc; ++c) {
     if (hessianQ_[c * nc + c] == 0 && roles_[c] == Role::Fixed) continue;
     const double* Qc = &dqdx_[static_cast<size_t>(c) * nv];
@@ -419,8 +452,23 @@ bool InverseKinematicsObjective::addSecondOrderTerm(double* H) {
     if (roles_[c] == Role::Dependent)
       gradientQ_[c] += problem_.coordinateGoals[g].weight * (q_[c] - references_[g]);
   }
+  // ... and the penalty rows r = √w_c·(scale·f − q_dep) that involve them.
+  if (constraintScale_ > 0) {
+    const double cs = constraintScale_;
+    for (const Coupler& cp : couplers_) {
+      const int na = static_cast<int>(cp.independents.size());
+      for (int a = 0; a < na; ++a) args[a] = q_[cp.independents[a]];
+      const double r = cs * (cp.scale * cp.function->calcValue(args) - q_[cp.dependent]);
+      if (roles_[cp.dependent] == Role::Dependent) gradientQ_[cp.dependent] -= r * cs;
+      for (int a = 0; a < na; ++a)
+        if (roles_[cp.independents[a]] == Role::Dependent)
+          gradientQ_[cp.independents[a]] +=
+              r * cs * cp.scale * cp.function->calcPartialDerivative(&a, 1, args);
+    }
+  }
   const size_t block = static_cast<size_t>(nv) * nv;
-  for (const Coupler& cp : couplers_) {
+  for (int i : eliminationOrder_) {
+    const Coupler& cp = couplers_[i];
     const int na = static_cast<int>(cp.independents.size());
     for (int a = 0; a < na; ++a) args[a] = q_[cp.independents[a]];
     double* curv = &curvatureQ_[cp.dependent * block];

@@ -11,7 +11,10 @@
 // so J = Σ w_i‖p_i − m_i‖²/(2Σw) + Σ w_j ½(q_j − q_ref)² + w_c ½‖c‖², exactly
 // the Assembler's goal. The variables x are the coordinates that move:
 // - finite constraint weight: every coordinate except locked ones that have
-//   a coordinate task (held at their value, as OpenSim's lockQ);
+//   a coordinate task (held at their value, as OpenSim's lockQ); a coupler's
+//   dependent coordinate is represented by its deviation δ from the coupler
+//   (q_dep = scale·f(q_ind) + δ), which leaves J unchanged but makes the
+//   penalty term exactly quadratic in δ;
 // - Infinity: the independent coordinates only. Locked and prescribed
 //   coordinates are held, and each coupler's dependent coordinate is computed
 //   from its independents (in dependency order), so the couplers hold to
@@ -64,7 +67,8 @@ class InverseKinematicsObjective : public LeastSquaresProblem {
   void extractVariables(const double* q, double* x) const;
   const std::vector<double>& getLowerBounds() const { return lower_; }
   const std::vector<double>& getUpperBounds() const { return upper_; }
-  // The model coordinate of each variable.
+  // The model coordinate each variable moves (for a deviation variable, its
+  // dependent coordinate).
   const std::vector<int>& getVariableCoordinates() const { return variableCoordinates_; }
 
   // J at a full pose q for the current frame, as OpenSim defines it. With
@@ -88,6 +92,8 @@ class InverseKinematicsObjective : public LeastSquaresProblem {
     std::vector<int> independents;
     double scale = 1;
     FunctionPtr function;
+    bool eliminated = false;  // the dependent is computed from it
+    int offsetVariable = -1;  // finite weight: the variable δ = q_dep − coupler value
   };
 
   void buildVariables(const Model& model);
@@ -107,7 +113,8 @@ class InverseKinematicsObjective : public LeastSquaresProblem {
   std::vector<double> fixedValues_;  // per coordinate (Fixed: the held value)
   std::vector<double> lockValues_;   // per coordinate (the lock's value)
   std::vector<FunctionPtr> prescribedFunctions_;  // per coordinate, null if none
-  std::vector<Coupler> couplers_;                 // enforced, dependency order
+  std::vector<Coupler> couplers_;                 // enforced, file order
+  std::vector<int> eliminationOrder_;             // eliminated couplers, dependency order
   std::vector<int> lockRows_;                     // coordinates with a lock row
   std::vector<int> prescribedRows_;               // coordinates with a prescribed row
   int numResiduals_ = 0;

@@ -32,9 +32,8 @@ Comparison compareAtRandomStates(Model& model, int samples, unsigned seed,
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> angle(-1.0, 0.3), speed(-5, 5), act(0.0, 1.0),
       scale(0.8, 1.2);
-  model.setControlFunction([controls](int a, double t) {
-    return controls ? controls->calcControl(a, t) : 0.0;
-  });
+  model.setControlFunction(
+      [controls](int a, double t) { return controls ? controls->calcControl(a, t) : 0.0; });
   Comparison c;
   std::vector<double> y(n), ydot(n);
   std::vector<double> q(model.getNumCoordinates()), qdot(q.size()), bias(q.size()),

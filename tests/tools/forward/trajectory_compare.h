@@ -19,8 +19,8 @@ inline double interpolateColumn(const Table& t, int column, double time) {
   const std::vector<double>& times = t.getTimes();
   if (time <= times.front()) return t.getValue(0, column);
   if (time >= times.back()) return t.getValue(t.getNumRows() - 1, column);
-  const int i = static_cast<int>(std::upper_bound(times.begin(), times.end(), time) -
-                                 times.begin()) - 1;
+  const int i =
+      static_cast<int>(std::upper_bound(times.begin(), times.end(), time) - times.begin()) - 1;
   const double t0 = times[i], t1 = times[i + 1], h = t1 - t0;
   const double s = (time - t0) / h;
   const std::string& label = t.getLabels()[column];

@@ -1,30 +1,41 @@
-// The Qt side of the OpenSceneGraph view: a QOpenGLWidget that owns a
-// SceneViewer for as long as its GL context lives, draws a frame in paintGL
-// (so only when Qt repaints it: after update(), never in a loop) and hands
-// mouse, wheel and key input to OSG's event queue.
+// The Qt side of the OpenSceneGraph view: a QOpenGLWindow (the view embeds
+// it with QWidget::createWindowContainer) that owns a SceneViewer for as
+// long as its GL context lives, draws a frame in paintGL (so only when Qt
+// repaints it: after update(), never in a loop) and hands mouse, wheel and
+// key input to OSG's event queue.
+//
+// A window rather than a QOpenGLWidget, for speed: a QOpenGLWidget draws
+// into a texture that Qt then composes into the top-level window, which
+// costs about 90 ms per 1280x1024 frame under Mesa's llvmpipe (measured:
+// docs/performance.md); a QOpenGLWindow draws straight into its window
+// (12 ms for the same clear and swap).
 #pragma once
 
 #include <memory>
 
-#include <QOpenGLWidget>
+#include <QImage>
+#include <QOpenGLWindow>
 #include <QPointF>
 
 #include "app/viewer/scene_viewer.h"
 
 namespace kinesim::viewer {
 
-class OsgWidget : public QOpenGLWidget {
+class OsgWindow : public QOpenGLWindow {
   Q_OBJECT
  public:
-  explicit OsgWidget(QWidget* parent = nullptr);
-  ~OsgWidget() override;
+  OsgWindow();
+  ~OsgWindow() override;
 
-  // Null until the GL context exists (the widget is first shown), and again
-  // after Qt destroys the context (e.g. when the widget moves to another
-  // window; a new one is made when it is shown there).
+  // Null until the GL context exists (the window is first exposed), and
+  // again after Qt destroys the context.
   SceneViewer* getSceneViewer() const { return viewer_.get(); }
-  // Framebuffer pixels per widget pixel.
-  double getPixelScale() const { return devicePixelRatioF(); }
+  // Draws a frame now and reads it back (null before the window is first
+  // exposed). QOpenGLWindow::grabFramebuffer() alone would read the back
+  // buffer after a swap, whose contents are undefined.
+  QImage renderToImage();
+  // Framebuffer pixels per window pixel.
+  double getPixelScale() const { return devicePixelRatio(); }
 
  signals:
   // Each with the GL context current.
@@ -52,7 +63,7 @@ class OsgWidget : public QOpenGLWidget {
 
  private:
   void destroyViewer();
-  QPointF toFramebuffer(const QPointF& widgetPosition) const;
+  QPointF toFramebuffer(const QPointF& windowPosition) const;
   void setModifiers(Qt::KeyboardModifiers modifiers);
 
   std::unique_ptr<SceneViewer> viewer_;

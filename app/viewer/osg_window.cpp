@@ -1,4 +1,4 @@
-#include "app/viewer/osg_widget.h"
+#include "app/viewer/osg_window.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -10,31 +10,29 @@
 namespace kinesim::viewer {
 
 namespace {
-// A press and release closer than this (widget pixels) is a click, not a
+// A press and release closer than this (window pixels) is a click, not a
 // drag of the camera.
 constexpr double kClickTolerance = 4.0;
 }  // namespace
 
-OsgWidget::OsgWidget(QWidget* parent) : QOpenGLWidget(parent) {
-  // Qt's default surface format gives a compatibility context, which OSG's
-  // fixed-function build needs (a core profile draws only the clear colour).
-  setFocusPolicy(Qt::ClickFocus);
-  setMinimumSize(64, 64);
-}
+// Qt's default surface format gives a compatibility context, which OSG's
+// fixed-function build needs (a core profile draws only the clear colour).
+// NoPartialUpdate: OSG redraws everything into the window's back buffer.
+OsgWindow::OsgWindow() : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate) {}
 
-OsgWidget::~OsgWidget() { destroyViewer(); }
+OsgWindow::~OsgWindow() { destroyViewer(); }
 
-void OsgWidget::initializeGL() {
+void OsgWindow::initializeGL() {
   viewer_ = std::make_unique<SceneViewer>(static_cast<int>(width() * getPixelScale()),
                                           static_cast<int>(height() * getPixelScale()));
-  // Qt destroys the context when the widget changes window; OSG's objects
-  // must go with it, while it is still current.
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &OsgWidget::destroyViewer,
+  // Should Qt destroy the context before the window, OSG's objects must go
+  // with it while it is still current.
+  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &OsgWindow::destroyViewer,
           Qt::DirectConnection);
   emit viewerCreated();
 }
 
-void OsgWidget::destroyViewer() {
+void OsgWindow::destroyViewer() {
   if (!viewer_) return;
   makeCurrent();
   emit viewerAboutToBeDestroyed();
@@ -42,29 +40,37 @@ void OsgWidget::destroyViewer() {
   doneCurrent();
 }
 
-void OsgWidget::resizeGL(int, int) {
+void OsgWindow::resizeGL(int, int) {
   if (!viewer_) return;
   viewer_->resize(static_cast<int>(width() * getPixelScale()),
                   static_cast<int>(height() * getPixelScale()));
   emit framebufferResized();
 }
 
-void OsgWidget::paintGL() {
+void OsgWindow::paintGL() {
   if (!viewer_) return;
   emit aboutToRenderFrame();
   viewer_->renderFrame(defaultFramebufferObject());
 }
 
-QPointF OsgWidget::toFramebuffer(const QPointF& widgetPosition) const {
-  return widgetPosition * getPixelScale();
+QImage OsgWindow::renderToImage() {
+  if (!viewer_ || !isValid()) return QImage();
+  makeCurrent();
+  paintGL();
+  // Reads the buffer just drawn (nothing has swapped it).
+  return grabFramebuffer();
 }
 
-void OsgWidget::setModifiers(Qt::KeyboardModifiers modifiers) {
+QPointF OsgWindow::toFramebuffer(const QPointF& windowPosition) const {
+  return windowPosition * getPixelScale();
+}
+
+void OsgWindow::setModifiers(Qt::KeyboardModifiers modifiers) {
   if (viewer_)
     viewer_->getEventQueue()->getCurrentEventState()->setModKeyMask(toOsgModifiers(modifiers));
 }
 
-void OsgWidget::mousePressEvent(QMouseEvent* event) {
+void OsgWindow::mousePressEvent(QMouseEvent* event) {
   pressPosition_ = event->position();
   dragged_ = false;
   if (!viewer_) return;
@@ -76,18 +82,18 @@ void OsgWidget::mousePressEvent(QMouseEvent* event) {
   update();
 }
 
-void OsgWidget::mouseMoveEvent(QMouseEvent* event) {
-  // Without mouse tracking Qt only reports moves while a button is held, so
+void OsgWindow::mouseMoveEvent(QMouseEvent* event) {
+  // Qt reports moves only while a button is held (no mouse tracking), so
   // hovering never costs a frame.
   if ((event->position() - pressPosition_).manhattanLength() > kClickTolerance) dragged_ = true;
-  if (!viewer_) return;
+  if (!viewer_ || event->buttons() == Qt::NoButton) return;
   setModifiers(event->modifiers());
   const QPointF p = toFramebuffer(event->position());
   viewer_->getEventQueue()->mouseMotion(static_cast<float>(p.x()), static_cast<float>(p.y()));
   update();
 }
 
-void OsgWidget::mouseReleaseEvent(QMouseEvent* event) {
+void OsgWindow::mouseReleaseEvent(QMouseEvent* event) {
   if (!viewer_) return;
   setModifiers(event->modifiers());
   const QPointF p = toFramebuffer(event->position());
@@ -97,13 +103,13 @@ void OsgWidget::mouseReleaseEvent(QMouseEvent* event) {
   update();
 }
 
-void OsgWidget::mouseDoubleClickEvent(QMouseEvent* event) {
+void OsgWindow::mouseDoubleClickEvent(QMouseEvent* event) {
   // A double click is two clicks here; OSG's double-click handling is not
   // used, and the second press must still pair with its release.
   mousePressEvent(event);
 }
 
-void OsgWidget::wheelEvent(QWheelEvent* event) {
+void OsgWindow::wheelEvent(QWheelEvent* event) {
   if (!viewer_) return;
   const int delta = event->angleDelta().y();
   if (delta == 0) return;
@@ -115,10 +121,10 @@ void OsgWidget::wheelEvent(QWheelEvent* event) {
   event->accept();
 }
 
-void OsgWidget::keyPressEvent(QKeyEvent* event) {
+void OsgWindow::keyPressEvent(QKeyEvent* event) {
   const int key = toOsgKey(*event);
   if (!viewer_ || key == 0) {
-    QOpenGLWidget::keyPressEvent(event);
+    QOpenGLWindow::keyPressEvent(event);
     return;
   }
   setModifiers(event->modifiers());
@@ -127,10 +133,10 @@ void OsgWidget::keyPressEvent(QKeyEvent* event) {
   update();
 }
 
-void OsgWidget::keyReleaseEvent(QKeyEvent* event) {
+void OsgWindow::keyReleaseEvent(QKeyEvent* event) {
   const int key = toOsgKey(*event);
   if (!viewer_ || key == 0 || event->isAutoRepeat()) {
-    QOpenGLWidget::keyReleaseEvent(event);
+    QOpenGLWindow::keyReleaseEvent(event);
     return;
   }
   setModifiers(event->modifiers());
