@@ -51,10 +51,10 @@ double getProcessAgeSeconds() {
   return uptime - startTicks / static_cast<double>(sysconf(_SC_CLK_TCK));
 }
 
-// Runs the event loop until the GL widget has presented one more frame.
-bool waitForFrame(kinesim::viewer::OsgWindow* widget, int timeoutMs = 5000) {
+// Runs the event loop until the GL window has presented one more frame.
+bool waitForFrame(kinesim::viewer::OsgWindow* window, int timeoutMs = 5000) {
   QEventLoop loop;
-  QObject::connect(widget, &QOpenGLWindow::frameSwapped, &loop, &QEventLoop::quit);
+  QObject::connect(window, &QOpenGLWindow::frameSwapped, &loop, &QEventLoop::quit);
   QTimer::singleShot(timeoutMs, &loop, [&loop] { loop.exit(1); });
   return loop.exec() == 0;
 }
@@ -98,18 +98,18 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "no OpenGL view (run under xvfb-run with QT_QPA_PLATFORM=xcb)\n");
     return 1;
   }
-  kinesim::viewer::OsgWindow* widget = glView->getGLWindow();
+  kinesim::viewer::OsgWindow* window = glView->getGLWindow();
   view->resize(1280, 1024);
   t = Clock::now();
   view->show();
-  if (!waitForFrame(widget)) return 1;
+  if (!waitForFrame(window)) return 1;
   const double firstFrameMs = msSince(t);
   const double mainToFrameMs = msSince(mainStart);
-  widget->makeCurrent();
-  const auto* renderer = widget->context()->functions()->glGetString(GL_RENDERER);
-  std::printf("leg39 at %dx%d, renderer %s\n", widget->width(), widget->height(),
+  window->makeCurrent();
+  const auto* renderer = window->context()->functions()->glGetString(GL_RENDERER);
+  std::printf("leg39 at %dx%d, renderer %s\n", window->width(), window->height(),
               renderer ? reinterpret_cast<const char*>(renderer) : "?");
-  widget->doneCurrent();
+  window->doneCurrent();
   std::printf(
       "launch to first frame: %.0f ms from process start (%.0f ms to main), %.0f ms "
       "from main\n",
@@ -127,26 +127,49 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", error.toStdString().c_str());
     return 1;
   }
-  waitForFrame(widget);
+  waitForFrame(window);
   const int numRows = document.getMotion()->getNumRows();
   const double t0 = document.getStartTime(), t1 = document.getEndTime();
-  std::vector<double> frameMs;
+  std::vector<double> frameMs, poseMs;
   const int numFrames = 300;
   for (int i = 0; i < numFrames; ++i) {
     const double time = t0 + (t1 - t0) * (i % 60) / 59.0;
     t = Clock::now();
     document.setTime(time);
-    if (!waitForFrame(widget)) return 1;
+    poseMs.push_back(msSince(t));
+    if (!waitForFrame(window)) return 1;
     frameMs.push_back(msSince(t));
   }
   std::printf("IK motion: %d rows, %.3f s; %d frames with markers and muscles\n", numRows, t1 - t0,
               numFrames);
   print("  setTime to presented frame", summarize(frameMs));
+  print("  of which setTime (posing from the motion)", summarize(poseMs));
+
+  // What each layer costs: the same frames with one layer hidden.
+  auto playFrames = [&](int n) {
+    std::vector<double> ms;
+    for (int i = 0; i < n; ++i) {
+      t = Clock::now();
+      document.setTime(t0 + (t1 - t0) * (i % 60) / 59.0);
+      if (!waitForFrame(window)) break;
+      ms.push_back(msSince(t));
+    }
+    return summarize(ms);
+  };
+  view->setShowFloor(false);
+  print("  without the floor", playFrames(60));
+  view->setShowFloor(true);
+  view->setShowMarkers(false);
+  print("  without markers", playFrames(60));
+  view->setShowMarkers(true);
+  view->setShowMuscles(false);
+  print("  without muscles", playFrames(60));
+  view->setShowMuscles(true);
 
   // The same motion driven by a 60 Hz timer, as the shell plays it: how
   // many of the ticks become frames.
   int presented = 0;
-  QObject::connect(widget, &QOpenGLWindow::frameSwapped, [&presented] { ++presented; });
+  QObject::connect(window, &QOpenGLWindow::frameSwapped, [&presented] { ++presented; });
   QTimer timer;
   timer.setTimerType(Qt::PreciseTimer);
   int tick = 0;
@@ -183,13 +206,13 @@ int main(int argc, char** argv) {
 
   // 3. Slider move to redrawn frame (no motion: the user poses the model).
   document.clearMotion();
-  waitForFrame(widget);
+  waitForFrame(window);
   const int knee = document.getModel().getDescription().findCoordinate("knee_angle_r");
   std::vector<double> sliderMs;
   for (int i = 0; i < 100; ++i) {
     t = Clock::now();
     document.setCoordinateValue(knee, -1.5 * (i % 50) / 49.0);
-    if (!waitForFrame(widget)) return 1;
+    if (!waitForFrame(window)) return 1;
     sliderMs.push_back(msSince(t));
   }
   print("slider move to redrawn frame", summarize(sliderMs));

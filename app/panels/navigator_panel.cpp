@@ -68,6 +68,7 @@ void NavigatorPanel::rebuild() {
     model->setData(0, KindRole, "model");
     model->setData(0, IndexRole, 0);
     model->setToolTip(0, document_.getModelPath());
+    model->setFlags(model->flags() & ~Qt::ItemIsUserCheckable);
     // Ground stands apart, as in OpenSim: it is a frame, not one of the
     // model's bodies, but it may carry geometry.
     auto* ground = new QTreeWidgetItem(model, {QString::fromStdString(d.bodies[0].name)});
@@ -92,6 +93,7 @@ void NavigatorPanel::addGroup(QTreeWidgetItem* parent, const QString& title, con
   auto* group = new QTreeWidgetItem(parent, {QString("%1 (%2)").arg(title).arg(names.size())});
   group->setData(0, KindRole, kind);
   group->setData(0, GroupRole, true);
+  group->setFlags(group->flags() & ~Qt::ItemIsUserCheckable);
   const bool checkable = hasVisibility(kind);
   // Ground is body 0 and listed on its own, so the Bodies group starts at 1.
   const int first = kind == "body" ? 1 : 0;
@@ -99,6 +101,8 @@ void NavigatorPanel::addGroup(QTreeWidgetItem* parent, const QString& title, con
     auto* item = new QTreeWidgetItem(group, {names[i]});
     item->setData(0, KindRole, kind);
     item->setData(0, IndexRole, first + i);
+    // Items are checkable by default in Qt; only what the view can hide is.
+    item->setFlags(item->flags() & ~Qt::ItemIsUserCheckable);
     if (checkable) {
       item->setFlags(item->flags() | Qt::ItemIsUserCheckable);
       item->setCheckState(0,

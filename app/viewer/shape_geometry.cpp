@@ -68,8 +68,48 @@ osg::ref_ptr<osg::StateSet> makeSurfaceStateSet(const osg::Vec4& color) {
   return ss;
 }
 
-osg::ref_ptr<osg::Geometry> makeSphereGeometry(double radius) {
-  return makeShapeDrawable(new osg::Sphere(osg::Vec3(), static_cast<float>(radius)), 8);
+osg::ref_ptr<osg::Geometry> makeSphereGeometry(double radius, int rings, int segments) {
+  // One indexed triangle list: a single draw call per sphere. (A
+  // ShapeDrawable sphere is a strip per ring, and Mesa's llvmpipe pays
+  // dearly per draw call: 53 markers of ShapeDrawable cost 70 ms a frame.)
+  osg::ref_ptr<osg::Vec3Array> vertices = new osg::Vec3Array;
+  osg::ref_ptr<osg::Vec3Array> normals = new osg::Vec3Array;
+  for (int i = 0; i <= rings; ++i) {
+    const double polar = osg::PI * i / rings;
+    for (int j = 0; j <= segments; ++j) {
+      const double azimuth = 2 * osg::PI * j / segments;
+      const osg::Vec3 n(static_cast<float>(std::sin(polar) * std::cos(azimuth)),
+                        static_cast<float>(std::cos(polar)),
+                        static_cast<float>(std::sin(polar) * std::sin(azimuth)));
+      normals->push_back(n);
+      vertices->push_back(n * static_cast<float>(radius));
+    }
+  }
+  osg::ref_ptr<osg::DrawElementsUShort> triangles = new osg::DrawElementsUShort(GL_TRIANGLES);
+  const int row = segments + 1;
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      const unsigned short a = i * row + j, b = a + 1, c = a + row, d = c + 1;
+      // Counter-clockwise seen from outside: going down a ring (a to c)
+      // then around (a to b) turns inward, so the order is a, b, c.
+      if (i > 0) {  // at the top pole a and b coincide
+        triangles->push_back(a);
+        triangles->push_back(b);
+        triangles->push_back(c);
+      }
+      if (i + 1 < rings) {  // at the bottom pole c and d coincide
+        triangles->push_back(b);
+        triangles->push_back(d);
+        triangles->push_back(c);
+      }
+    }
+  osg::ref_ptr<osg::Geometry> g = new osg::Geometry;
+  g->setVertexArray(vertices);
+  g->setNormalArray(normals, osg::Array::BIND_PER_VERTEX);
+  g->addPrimitiveSet(triangles);
+  g->setUseDisplayList(false);
+  g->setUseVertexBufferObjects(true);
+  return g;
 }
 
 osg::ref_ptr<osg::Geode> makeAnalyticShape(const GeometryDescription& g) {
@@ -83,9 +123,11 @@ osg::ref_ptr<osg::Geode> makeAnalyticShape(const GeometryDescription& g) {
     case GeometryShape::Brick:
       drawable = makeShapeDrawable(new osg::Box(osg::Vec3(), 2 * x, 2 * y, 2 * z), 10);
       break;
-    case GeometryShape::Sphere:
-      drawable = makeShapeDrawable(new osg::Sphere(osg::Vec3(), x), 10);
-      break;
+    case GeometryShape::Sphere: {
+      osg::ref_ptr<osg::Geode> geode = new osg::Geode;
+      geode->addDrawable(makeSphereGeometry(x, 16, 24));
+      return geode;
+    }
     case GeometryShape::Cylinder: {
       // osg::Cylinder's axis is z; OpenSim's is y.
       osg::ref_ptr<osg::Cylinder> c = new osg::Cylinder(osg::Vec3(), x, 2 * y);
@@ -95,17 +137,15 @@ osg::ref_ptr<osg::Geode> makeAnalyticShape(const GeometryDescription& g) {
     }
     case GeometryShape::Ellipsoid: {
       // A unit sphere with the radii baked into its vertices; the normal of
-      // an ellipsoid at p is p / r^2 (per axis), normalized.
-      osg::ref_ptr<osg::Geometry> sphere =
-          makeShapeDrawable(new osg::Sphere(osg::Vec3(), 1.0f), 10);
+      // an ellipsoid at r * u (u on the unit sphere) is u / r per axis,
+      // normalized.
+      osg::ref_ptr<osg::Geometry> sphere = makeSphereGeometry(1.0, 16, 24);
       osg::Vec3Array* v = dynamic_cast<osg::Vec3Array*>(sphere->getVertexArray());
       osg::Vec3Array* n = dynamic_cast<osg::Vec3Array*>(sphere->getNormalArray());
-      for (size_t i = 0; v && i < v->size(); ++i) {
+      for (size_t i = 0; i < v->size(); ++i) {
         osg::Vec3& p = (*v)[i];
-        if (n && i < n->size()) {
-          (*n)[i].set(p.x() / x, p.y() / y, p.z() / z);
-          (*n)[i].normalize();
-        }
+        (*n)[i].set(p.x() / x, p.y() / y, p.z() / z);
+        (*n)[i].normalize();
         p.set(p.x() * x, p.y() * y, p.z() * z);
       }
       osg::ref_ptr<osg::Geode> holder = new osg::Geode;

@@ -17,9 +17,9 @@ namespace kinesim::viewer {
 // alpha < 1.
 osg::ref_ptr<osg::StateSet> makeSurfaceStateSet(const osg::Vec4& color);
 
-// A unit-free sphere of the given radius at the origin, smooth enough for a
-// marker at any zoom the fit gives.
-osg::ref_ptr<osg::Geometry> makeSphereGeometry(double radius);
+// A sphere of the given radius at the origin, drawn in one call. The
+// default tessellation is smooth enough for a marker at the zoom a fit gives.
+osg::ref_ptr<osg::Geometry> makeSphereGeometry(double radius, int rings = 8, int segments = 12);
 
 // The analytic shapes in their own frame: Brick (half-lengths), Sphere,
 // Cylinder (radius, half-height, along y as in OpenSim), Ellipsoid (radii).

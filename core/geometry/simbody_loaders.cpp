@@ -3,6 +3,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 
@@ -66,6 +67,24 @@ SimTK::PolygonalMesh callSimbody(const std::string& path, Load load) {
   }
 }
 
+// Simbody's OBJ reader accepts "nan" and "inf" coordinates (the viewer's
+// bounds and normals would then be NaN) and names no line for a short vertex.
+void checkObjVertex(const std::string& path, int lineNo, const std::string& rest) {
+  std::istringstream in(rest);
+  for (int axis = 0; axis < 3; ++axis) {
+    std::string token;
+    if (!(in >> token))
+      throwError(path, lineNo,
+                 "a vertex lists " + std::to_string(axis) +
+                     " coordinate(s); it needs three numbers, x y z.");
+    const double value = std::strtod(token.c_str(), nullptr);
+    if (!std::isfinite(value))
+      throwError(path, lineNo,
+                 "vertex has a non-finite coordinate '" + token +
+                     "'; every vertex needs three finite numbers.");
+  }
+}
+
 // Simbody's OBJ reader turns a face entry that is not a number into index
 // -1 or into a wrong face without complaint; check every "f" line first.
 void checkObjFaces(const std::string& path, const std::string& text) {
@@ -97,6 +116,10 @@ void checkObjFaces(const std::string& path, const std::string& text) {
 
     size_t i = 0;
     while (i < line.size() && isSpace(line[i])) ++i;
+    if (i + 1 < line.size() && line[i] == 'v' && isSpace(line[i + 1])) {
+      checkObjVertex(path, startLine, std::string(line.substr(i + 1)));
+      continue;
+    }
     if (i + 1 >= line.size() || line[i] != 'f' || !isSpace(line[i + 1])) continue;
     ++i;
     int entries = 0;

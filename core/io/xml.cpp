@@ -41,15 +41,17 @@ Document parseInto(Document d, const std::string& text) {
 
 }  // namespace
 
-Document loadDocument(const std::string& path) {
+std::string readXmlText(const std::string& path) {
   // readTextFile tells a folder from a file: an ifstream opens a folder
   // without complaint and then reads nothing ("the file is empty"). It also
   // refuses, before reading all of it, a file that cannot be XML.
   FileExpectation expect;
   expect.kind = "an XML document";
   expect.startsWith = "<";
-  return parseDocument(readTextFile(path, expect), path);
+  return readTextFile(path, expect);
 }
+
+Document loadDocument(const std::string& path) { return parseDocument(readXmlText(path), path); }
 
 Document parseDocument(const std::string& text, const std::string& pathForMessages) {
   Document d;

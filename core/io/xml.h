@@ -22,6 +22,9 @@ struct Document {
 // Loads and parses a file. Throws kinesim::Error naming the file (and the line
 // tinyxml2 reports) if it is missing, empty or malformed.
 Document loadDocument(const std::string& path);
+// The text of an XML file, after the checks loadDocument makes before parsing
+// (a regular file, not binary, starting with '<').
+std::string readXmlText(const std::string& path);
 Document parseDocument(const std::string& text, const std::string& pathForMessages);
 
 // "<file>:<line>: <element name>" for messages.

@@ -159,8 +159,8 @@ void FastKinematics::calcJointTransform(const Joint& joint, const double* q, int
   bool rotated = false;
   fast::Vec3 p;
   double args[6];
-  double ds[6];       // ∂s/∂q per slot
-  double dds[36];     // ∂²s/∂q∂q per slot pair
+  double ds[6];    // ∂s/∂q per slot
+  double dds[36];  // ∂²s/∂q∂q per slot pair
   for (int i = 0; i < 6; ++i) {
     const Axis& a = joint.axes[i];
     if (!a.used) continue;

@@ -114,24 +114,24 @@ class FastKinematics {
   // CustomJoint axes), or s = f(args) for any other function.
   struct Axis {
     fast::Vec3 direction{1, 0, 0};  // unit
-    bool used = false;  // false: s is always 0
+    bool used = false;              // false: s is always 0
     bool linear = true;
     int linearCoordinate = -1;  // model index; -1 with linear: constant offset
     int linearSlot = -1;        // its joint-local slot
     double slope = 0;
     double offset = 0;
     FunctionPtr function;
-    std::vector<int> arguments;       // model coordinate indices
-    std::vector<int> argumentSlots;   // the same as joint-local slots
+    std::vector<int> arguments;      // model coordinate indices
+    std::vector<int> argumentSlots;  // the same as joint-local slots
   };
   struct Joint {
     int parentJoint = -1;
     int inboardBody = 0;
     int outboardBody = 0;
     bool reversed = false;
-    fast::Transform X_inF;       // mobilizer F frame in the inboard body
-    fast::Transform X_Mout;      // outboard body in the mobilizer M frame (X_BM⁻¹)
-    std::array<Axis, 6> axes;    // rotation1..3, translation1..3
+    fast::Transform X_inF;         // mobilizer F frame in the inboard body
+    fast::Transform X_Mout;        // outboard body in the mobilizer M frame (X_BM⁻¹)
+    std::array<Axis, 6> axes;      // rotation1..3, translation1..3
     std::vector<int> coordinates;  // model indices, mobilizer order (slots)
   };
 
@@ -167,7 +167,7 @@ class FastKinematics {
   std::vector<std::array<fast::Vec3, 36>> jointAngular2_;
   std::vector<std::array<fast::Vec3, 36>> jointLinear2_;
   JointRates rates_, ratesPlus_, ratesMinus_;  // workspace
-  std::vector<double> qWork_;  // finite differences of reversed joints
+  std::vector<double> qWork_;                  // finite differences of reversed joints
 };
 
 }  // namespace kinesim

@@ -264,7 +264,8 @@ void Model::buildActuators() {
     muscleData_->actuators.push_back(a);
   }
   addMuscleSystem(*system_, *forces_, *muscleData_);
-  for (const ActuatorInfo& a : muscleData_->actuators) simulatedForces_.push_back({a.name, a.force});
+  for (const ActuatorInfo& a : muscleData_->actuators)
+    simulatedForces_.push_back({a.name, a.force});
 }
 
 int Model::findActuator(const std::string& name) const {
@@ -308,9 +309,10 @@ void Model::equilibrateMuscles(SimTK::State& s) const {
     const double speed = calcPathLengtheningSpeed(*this, s, path);
     try {
       Thelen2003Muscle::Equilibrium info;
-      const double lM =
-          getThelenMuscle(mu).calcEquilibriumFiberLength(getActivation(s, mu), length, speed, &info);
-      if (info.atMinimumFiberLength) log::warn(getThelenMuscle(mu).formatMinimumFiberLengthWarning(lM));
+      const double lM = getThelenMuscle(mu).calcEquilibriumFiberLength(getActivation(s, mu), length,
+                                                                       speed, &info);
+      if (info.atMinimumFiberLength)
+        log::warn(getThelenMuscle(mu).formatMinimumFiberLengthWarning(lM));
       setFiberLength(s, mu, lM);
     } catch (const Error& e) {
       if (firstError.empty()) firstError = e.what();

@@ -56,7 +56,8 @@ class MuscleStateGuts : public SimTK::Subsystem::Guts {
 
 class ThelenMuscleForce : public SimTK::Force::Custom::Implementation {
  public:
-  ThelenMuscleForce(const MuscleSystemData& data, int actuator) : data_(&data), actuator_(actuator) {}
+  ThelenMuscleForce(const MuscleSystemData& data, int actuator)
+      : data_(&data), actuator_(actuator) {}
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
                  SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobilityForces) const override {

@@ -35,15 +35,13 @@ struct ActuatorInfo {
 // Shared by the subsystem and the force elements; owned by the Model.
 struct MuscleSystemData {
   const Model* model = nullptr;
-  std::vector<ActuatorInfo> actuators;  // ForceSet order
-  std::vector<int> muscleActuator;      // slot -> actuator index
-  std::vector<Thelen2003Muscle> thelen; // slot -> muscle model
+  std::vector<ActuatorInfo> actuators;   // ForceSet order
+  std::vector<int> muscleActuator;       // slot -> actuator index
+  std::vector<Thelen2003Muscle> thelen;  // slot -> muscle model
   SimTK::SubsystemIndex subsystem;
   mutable SimTK::CacheEntryIndex zdotCache;  // std::vector<double>, 2 per slot
-  ControlFunction controls;               // null: every control is 0
-  double getControl(int actuator, double t) const {
-    return controls ? controls(actuator, t) : 0.0;
-  }
+  ControlFunction controls;                  // null: every control is 0
+  double getControl(int actuator, double t) const { return controls ? controls(actuator, t) : 0.0; }
 };
 
 // Adds the muscle-state subsystem and the actuator forces to the system.

@@ -6,9 +6,9 @@ namespace {
 using KinematicsValue = SimTK::Value<SpatialTransformMobilizer::Kinematics>;
 }
 
-SpatialTransformMobilizer::SpatialTransformMobilizer(SimTK::SimbodyMatterSubsystem& matter,
-                                                     int numMobilities,
-                                                     const std::array<SpatialTransformAxis, 6>& axes)
+SpatialTransformMobilizer::SpatialTransformMobilizer(
+    SimTK::SimbodyMatterSubsystem& matter, int numMobilities,
+    const std::array<SpatialTransformAxis, 6>& axes)
     : Implementation(matter, numMobilities, numMobilities, 0),
       matter_(&matter),
       n_(numMobilities),
@@ -21,9 +21,8 @@ double SpatialTransformMobilizer::evaluate(int k, const double* q, double* x) co
   return ax.function->calcValue(x);
 }
 
-SimTK::Transform SpatialTransformMobilizer::calcMobilizerTransformFromQ(const SimTK::State&,
-                                                                        int,
-                                                                        const SimTK::Real* q) const {
+SimTK::Transform SpatialTransformMobilizer::calcMobilizerTransformFromQ(
+    const SimTK::State&, int, const SimTK::Real* q) const {
   double x[6];
   double s[6];
   for (int k = 0; k < 6; ++k) s[k] = evaluate(k, q, x);
@@ -79,9 +78,8 @@ void SpatialTransformMobilizer::calcKinematics(const double* q, Kinematics& k,
 
 const SpatialTransformMobilizer::Kinematics& SpatialTransformMobilizer::getKinematics(
     const SimTK::State& s, bool withSecond) const {
-  Kinematics& k = KinematicsValue::downcast(
-                      s.updCacheEntry(matter_->getMySubsystemIndex(), cacheIndex_))
-                      .upd();
+  Kinematics& k =
+      KinematicsValue::downcast(s.updCacheEntry(matter_->getMySubsystemIndex(), cacheIndex_)).upd();
   const SimTK::Real* q = &s.getQ()[matter_->getMobilizedBody(mobod_).getFirstQIndex(s)];
   bool same = k.valid;
   for (int j = 0; same && j < n_; ++j) same = k.q[j] == q[j];

@@ -19,9 +19,9 @@
 namespace kinesim {
 
 struct SpatialTransformAxis {
-  SimTK::UnitVec3 axis;              // in F
-  FunctionPtr function;              // null: the constant 0
-  std::vector<int> mobilities;       // the function's arguments, as mobilizer q indices
+  SimTK::UnitVec3 axis;         // in F
+  FunctionPtr function;         // null: the constant 0
+  std::vector<int> mobilities;  // the function's arguments, as mobilizer q indices
 };
 
 class SpatialTransformMobilizer : public SimTK::MobilizedBody::Custom::Implementation {
@@ -55,10 +55,10 @@ class SpatialTransformMobilizer : public SimTK::MobilizedBody::Custom::Implement
   struct Kinematics {
     std::array<double, 6> q{};
     bool valid = false;
-    std::array<double, 6> s{};            // axis values
+    std::array<double, 6> s{};                 // axis values
     std::array<std::array<double, 6>, 6> d{};  // d[k][j] = ds_k / dq_j
-    std::array<SimTK::Vec3, 3> b;         // rotation axes carried by earlier rotations, in F
-    std::array<SimTK::Vec3, 6> Hw, Hv;    // H columns (angular, linear), in F
+    std::array<SimTK::Vec3, 3> b;              // rotation axes carried by earlier rotations, in F
+    std::array<SimTK::Vec3, 6> Hw, Hv;         // H columns (angular, linear), in F
     // Second derivatives, only when HDot is asked for: dd[k][j][i].
     bool secondValid = false;
     std::array<std::array<std::array<double, 6>, 6>, 6> dd{};

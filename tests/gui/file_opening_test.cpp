@@ -128,10 +128,13 @@ TEST_F(FileOpeningTest, OpenedFilesGoToOpenRecent) {
 TEST_F(FileOpeningTest, SaveModelAsWritesTheModel) {
   auto w = makeWindow("save_as");
   ASSERT_TRUE(w->getFiles().openModel(getLeg39ModelPath()));
-  const std::string out = makeOutputDir("gui/save_as_files") + "/copy.osim";
+  const std::string dir = makeOutputDir("gui/save_as_files");
+  const std::string out = dir + "/copy.osim";
   ASSERT_TRUE(w->getFiles().saveModelAs(QString::fromStdString(out)));
   EXPECT_EQ(readFile(out), readFile(getLeg39ModelPath().toStdString()));
-  EXPECT_FALSE(w->getFiles().saveModelAs("/nonexistent-folder/copy.osim"));
+  // Under a file, which cannot be a folder.
+  writeFile(dir + "/plain_file", "x");
+  EXPECT_FALSE(w->getFiles().saveModelAs(QString::fromStdString(dir + "/plain_file/copy.osim")));
   EXPECT_FALSE(w->getLastError().isEmpty());
 }
 

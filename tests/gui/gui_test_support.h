@@ -1,5 +1,5 @@
 // Shared by the offscreen widget tests: one QApplication for the whole test
-// program (made on first use, kept in static storage), the files the tests
+// program (made on first use, held in static storage), the files the tests
 // open, and a main window with settings of its own.
 #pragma once
 
@@ -23,8 +23,10 @@ inline QApplication& getApplication() {
   static int argc = 1;
   static char name[] = "gui_tests";
   static char* argv[] = {name, nullptr};
-  static QApplication app(argc, argv);
-  return app;
+  // Never destroyed: at exit it would outlive Qt's own globals (its input
+  // devices) and crash in its destructor.
+  static QApplication* app = new QApplication(argc, argv);
+  return *app;
 }
 
 class GuiTest : public ::testing::Test {

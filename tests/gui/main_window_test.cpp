@@ -69,7 +69,9 @@ TEST_F(MainWindowTest, ToolsMenuItemsExistAndAreDisabled) {
   EXPECT_EQ(getItemTexts(tools), QStringList({"Inverse Kinematics...", "Inverse Dynamics...",
                                               "Forward Dynamics...", "Plot..."}));
   for (QAction* a : tools->actions())
-    if (!a->isSeparator()) EXPECT_FALSE(a->isEnabled()) << a->text().toStdString();
+    if (!a->isSeparator()) {
+      EXPECT_FALSE(a->isEnabled()) << a->text().toStdString();
+    }
 }
 
 TEST_F(MainWindowTest, WindowMenuTogglesTheDocksAndTheMotionToolbar) {

@@ -86,10 +86,12 @@ TEST_F(MessagesPanelTest, ClearCopyAndSave) {
   EXPECT_TRUE(panel.getTextView()->toPlainText().isEmpty());
 }
 
-TEST_F(MessagesPanelTest, SaveToAMissingFolderFails) {
+TEST_F(MessagesPanelTest, SaveWhereNoFileCanBeFails) {
   MessagesPanel panel;
+  const std::string dir = makeOutputDir("gui/messages_save_fails");
+  writeFile(dir + "/plain_file", "x");  // a file cannot hold files
   QString error;
-  EXPECT_FALSE(panel.saveToFile("/nonexistent-folder/messages.log", &error));
+  EXPECT_FALSE(panel.saveToFile(QString::fromStdString(dir + "/plain_file/messages.log"), &error));
   EXPECT_FALSE(error.isEmpty());
 }
 

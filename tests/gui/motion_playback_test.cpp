@@ -173,8 +173,9 @@ TEST_F(MotionPlaybackTest, MarkersPlayAlongWithTheMotion) {
   ASSERT_NEAR(markers.times[frame], doc().getTime(), 1e-6);
   const std::vector<SimTK::Vec3> shown = doc().getExperimentalMarkers();
   for (int k = 0; k < markers.getNumMarkers(); ++k)
-    if (!std::isnan(markers.positions[frame][k][0]))
+    if (!std::isnan(markers.positions[frame][k][0])) {
       EXPECT_DOUBLE_EQ(shown[k][0], markers.positions[frame][k][0]) << markers.markerNames[k];
+    }
   EXPECT_TRUE(toolbar_->findChild<QWidget*>("motionName") != nullptr);
 }
 

@@ -118,7 +118,9 @@ TEST_F(NavigatorTest, JointsCoordinatesAndConstraintsHaveNoCheckBox) {
   for (const char* kind : {"joint", "coordinate", "constraint"}) {
     const QTreeWidgetItem* group = nav_->findGroup(kind);
     ASSERT_NE(group, nullptr);
+    EXPECT_FALSE(group->child(0)->data(0, Qt::CheckStateRole).isValid()) << kind;
     EXPECT_FALSE(group->child(0)->flags() & Qt::ItemIsUserCheckable) << kind;
+    EXPECT_FALSE(group->data(0, Qt::CheckStateRole).isValid()) << kind;
   }
 }
 

@@ -78,8 +78,9 @@ void runCases(const std::vector<Case>& cases) {
     EXPECT_NE(message.find(c.expected), std::string::npos) << message;
     EXPECT_NE(message.find(c.file), std::string::npos) << message;
     EXPECT_LT(seconds, kMaxSeconds) << message;
-    RecordProperty(std::string(c.file) + (c.printable ? "_text" : "_binary") + "_ms",
-                   static_cast<int>(seconds * 1000));
+    ::testing::Test::RecordProperty(
+        std::string(c.file) + (c.printable ? "_text" : "_binary") + "_ms",
+        static_cast<int>(seconds * 1000));
     std::printf("%-22s %-6s refused in %7.1f ms: %s\n", c.file, c.printable ? "text" : "binary",
                 seconds * 1000, message.c_str());
   }

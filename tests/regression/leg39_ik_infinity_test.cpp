@@ -60,7 +60,8 @@ TEST(Leg39IKInfinity, CouplersAndLocksHoldExactly) {
     EXPECT_TRUE(f.report.converged);
     for (const CouplerDescription& cp : m.couplers) {
       const double x = f.coordinates[cp.independentCoordinates[0]];
-      const double c = cp.scaleFactor * cp.function->calcValue(&x) - f.coordinates[cp.dependentCoordinate];
+      const double c =
+          cp.scaleFactor * cp.function->calcValue(&x) - f.coordinates[cp.dependentCoordinate];
       EXPECT_LT(std::fabs(c), 1e-8) << cp.name << " frame " << f.row;
       worst = std::max(worst, std::fabs(c));
     }
@@ -87,9 +88,10 @@ TEST(Leg39IKInfinity, ObjectiveNoHigherThanAtOpenSimsPoseMadeFeasible) {
   }
   // OpenSim's weight-20 output already satisfies the constraints.
   EXPECT_LT(worstFeasibility, 1e-6);
-  std::printf("objective ours - OpenSim's (made feasible): at most %.3g; OpenSim's pose moved "
-              "by at most %.3g to be feasible\n",
-              worst, worstFeasibility);
+  std::printf(
+      "objective ours - OpenSim's (made feasible): at most %.3g; OpenSim's pose moved "
+      "by at most %.3g to be feasible\n",
+      worst, worstFeasibility);
 }
 
 TEST(Leg39IKInfinity, OpenSimStoppedAtItsAccuracyOnTheConstrainedProblem) {
@@ -101,7 +103,8 @@ TEST(Leg39IKInfinity, OpenSimStoppedAtItsAccuracyOnTheConstrainedProblem) {
   double worst = 0;
   for (int row = 0; row < 28; ++row) {
     for (size_t k = 0; k < observed.size(); ++k) {
-      const Vec3d& p = r.solver->getMarkerData().positions[row][r.solver->getProblem().markers[k].fileColumn];
+      const Vec3d& p =
+          r.solver->getMarkerData().positions[row][r.solver->getProblem().markers[k].fileColumn];
       observed[k] = SimTK::Vec3(p[0], p[1], p[2]);
     }
     const double t = r.solver->getMarkerData().times[row];
@@ -164,8 +167,8 @@ TEST(Leg39IKInfinity, AgainstOpenSim) {
   // The tutorial's frame.
   for (const char* name : {"hip_angle_r", "knee_angle_r", "ankle_angle_r"}) {
     const int c = m.findCoordinate(name);
-    EXPECT_LT(std::fabs(test::toReportedUnits(m, c, r.solution.frames[7].coordinates[c] -
-                                                          r.opensim[7][c])),
+    EXPECT_LT(std::fabs(test::toReportedUnits(
+                  m, c, r.solution.frames[7].coordinates[c] - r.opensim[7][c])),
               0.05)
         << name;
   }

@@ -62,10 +62,11 @@ IKRun runCase(const std::string& outputName) {
   const std::string dir = test::copyReferenceCase(kCase, outputName);
   r.settings = readInverseKinematicsSettings(dir + "/leg39_swing_IK_Setup.xml");
   r.model = loadIKModel(r.settings);
-  r.solver = std::make_unique<InverseKinematicsSolver>(*r.model, loadIKMarkers(r.settings),
-                                                       Table(), r.settings);
+  r.solver = std::make_unique<InverseKinematicsSolver>(*r.model, loadIKMarkers(r.settings), Table(),
+                                                       r.settings);
   r.solution = r.solver->solve();
-  const std::string os = test::getSharedPath(std::string("reference/") + kCase + "/opensim_results/");
+  const std::string os =
+      test::getSharedPath(std::string("reference/") + kCase + "/opensim_results/");
   r.opensim = test::readPoses(readStorage(os + "leg39_swing_ik.sto"), r.model->getDescription());
   r.opensimErrors = readStorage(os + "leg39_IKTool_ik_marker_errors.sto");
   return r;
@@ -147,8 +148,8 @@ TEST(Leg39IK, CoordinatesAgainstOpenSim) {
   // issue's tolerance.
   for (const char* name : {"hip_angle_r", "knee_angle_r", "ankle_angle_r"}) {
     const int c = m.findCoordinate(name);
-    EXPECT_LT(std::fabs(test::toReportedUnits(m, c, r.solution.frames[7].coordinates[c] -
-                                                          r.opensim[7][c])),
+    EXPECT_LT(std::fabs(test::toReportedUnits(
+                  m, c, r.solution.frames[7].coordinates[c] - r.opensim[7][c])),
               0.05)
         << name;
   }
@@ -177,11 +178,12 @@ TEST(Leg39IK, PeakKneeFlexion) {
   EXPECT_LT(r.solver->calcObjective(8, r.solution.frames[8].coordinates),
             r.solver->calcObjective(8, r.opensim[8]) - 4e-8);
   EXPECT_NEAR(r.solution.frames[7].rmsError, 0.027121381367638208, 0.01 * 0.027121381367638208);
-  std::printf("peak knee flexion: ours %.4f deg at t = %.4f s (RMS there %.6f m); OpenSim "
-              "%.4f deg at t = %.4f s (RMS %.6f m); ours at OpenSim's frame: %.4f deg, RMS %.6f m\n",
-              ours, r.solution.frames[peak].time, r.solution.frames[peak].rmsError,
-              deg(r.opensim[7][knee]), 0.083333333, 0.027121381367638208,
-              deg(r.solution.frames[7].coordinates[knee]), r.solution.frames[7].rmsError);
+  std::printf(
+      "peak knee flexion: ours %.4f deg at t = %.4f s (RMS there %.6f m); OpenSim "
+      "%.4f deg at t = %.4f s (RMS %.6f m); ours at OpenSim's frame: %.4f deg, RMS %.6f m\n",
+      ours, r.solution.frames[peak].time, r.solution.frames[peak].rmsError, deg(r.opensim[7][knee]),
+      0.083333333, 0.027121381367638208, deg(r.solution.frames[7].coordinates[knee]),
+      r.solution.frames[7].rmsError);
 }
 
 }  // namespace

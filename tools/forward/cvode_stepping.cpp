@@ -25,10 +25,15 @@ ForwardIntegrationStatistics integrateWithCvode(ForwardSystem& system,
   system.getY(initial, y.data());
   lastY = y;
 
+  // CVODE's local error test is looser than Simbody's Runge-Kutta one at the
+  // same number: on the leg39 swings BDF at 1e-5 strayed 0.55 degrees from a
+  // 1e-10 reference where RK-Merson at 1e-5 stays within 0.08. A tenth of
+  // the accuracy brings it within 0.013 degrees for 3% more derivative
+  // evaluations, so the setting means about the same for every integrator.
   cvode::Options o;
   o.method = cvode::Method::Bdf;
-  o.relativeTolerance = tol;
-  o.absoluteTolerance = tol;
+  o.relativeTolerance = tol / 10;
+  o.absoluteTolerance = tol / 10;
   o.minStep = options.minimumStepSize;
   o.maxStep = options.maximumStepSize;
   std::unique_ptr<cvode::Integrator> integ;
@@ -64,8 +69,9 @@ ForwardIntegrationStatistics integrateWithCvode(ForwardSystem& system,
     const std::string bad = describeFirstNonFinite(system, y.data(), n, "the value");
     if (!bad.empty())
       throwIntegrationFailure(
-          method, t, "the state is no longer finite",
-          bad + " (the state was finite at t = " + xml::formatNumber(lastTime) + " s)");
+          method, lastTime,
+          "the step to t = " + xml::formatNumber(t) + " s made the state non-finite (" + bad + ")",
+          diagnose(system, *ode, lastTime, lastY.data()));
     ++stepsSinceReport;
     // Rows at report times inside this step, before a projection restarts
     // CVODE (its interpolant covers only the step just taken).

@@ -22,6 +22,8 @@ std::string diagnose(ForwardSystem& system, cvode::OdeSystem& ode, double t, con
   const int n = ode.getSize();
   std::string d = describeFirstNonFinite(system, y, n, "the value");
   if (!d.empty()) return d;
+  d = system.explainDerivativeFailure(t, y);
+  if (!d.empty()) return d;
   std::vector<double> ydot(n, 0.0);
   try {
     ode.calcDerivative(t, y, ydot.data());
@@ -70,7 +72,6 @@ ForwardIntegrationStatistics integrateWithSimbody(ForwardSystem& system,
   integ->setInternalStepLimit(options.internalStepLimit);
   const bool everyStep = !(options.reportInterval > 0);
   integ->setReturnEveryInternalStep(everyStep);
-  integ->setFinalTime(finalTime);
 
   const int n = system.getSize();
   std::vector<double> values(system.getNumStateVariables());
@@ -100,7 +101,7 @@ ForwardIntegrationStatistics integrateWithSimbody(ForwardSystem& system,
         everyStep ? finalTime : std::min(finalTime, t0 + report * options.reportInterval);
     SimTK::Integrator::SuccessfulStepStatus status = SimTK::Integrator::InvalidSuccessfulStepStatus;
     try {
-      status = integ->stepTo(target, finalTime);
+      status = integ->stepTo(target);
     } catch (const std::exception& e) {
       detail::throwIntegrationFailure(method, lastTime, firstLine(e.what()),
                                       diagnoseY(lastTime, lastY.data()));
@@ -123,8 +124,9 @@ ForwardIntegrationStatistics integrateWithSimbody(ForwardSystem& system,
     const std::string bad = detail::describeFirstNonFinite(system, y.data(), n, "the value");
     if (!bad.empty())
       detail::throwIntegrationFailure(
-          method, t, "the state is no longer finite",
-          bad + " (the state was finite at t = " + xml::formatNumber(lastTime) + " s)");
+          method, lastTime,
+          "the step to t = " + xml::formatNumber(t) + " s made the state non-finite (" + bad + ")",
+          diagnoseY(lastTime, lastY.data()));
     lastTime = t;
     lastY.swap(y);
     if (!everyStep && t >= target) ++report;

@@ -5,8 +5,9 @@
 // integrator_error_tolerance, the minimum and maximum step sizes and the
 // internal step limit per stepTo call; the constraint tolerance is Simbody's
 // default (accuracy / 10). CVODE (BDF) runs with relative and absolute
-// tolerance = integrator_error_tolerance and the same step bounds, one
-// internal step at a time.
+// tolerances of integrator_error_tolerance / 10 (its error test is looser
+// than RK's at the same number; see cvode_stepping.cpp) and the same step
+// bounds, one internal step at a time.
 #pragma once
 
 #include <functional>

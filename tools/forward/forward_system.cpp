@@ -57,6 +57,11 @@ class IndependentForwardSystem : public ForwardSystem {
     dynamics_.calcStateValues(y, values);
   }
   std::string getYPath(int i) const override { return dynamics_.getStatePath(i); }
+  std::string explainDerivativeFailure(double t, const double* y) override {
+    std::vector<double> ydot(dynamics_.getSize());
+    dynamics_.calcDerivative(t, y, ydot.data());
+    return dynamics_.describeSingularity();
+  }
 
  private:
   StateLayout layout_;
@@ -165,6 +170,8 @@ class FullForwardSystem : public ForwardSystem {
 }  // namespace
 
 ForwardSystem::~ForwardSystem() = default;
+
+std::string ForwardSystem::explainDerivativeFailure(double, const double*) { return ""; }
 
 std::unique_ptr<ForwardSystem> makeForwardSystem(Model& model, const ActuatorControls& controls,
                                                  const SimTK::State& initial,

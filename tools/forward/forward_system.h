@@ -46,6 +46,9 @@ class ForwardSystem {
   virtual void getStateValuesFromY(double t, const double* y, double* values) = 0;
   // The OpenSim state path of y[i], for messages.
   virtual std::string getYPath(int i) const = 0;
+  // Why the derivative at (t, y) cannot be computed, if the system can tell
+  // more than "it is not finite" ("" otherwise).
+  virtual std::string explainDerivativeFailure(double t, const double* y);
   int getSize() const { return getInitialState().getNY(); }
 };
 

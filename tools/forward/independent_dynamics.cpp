@@ -24,12 +24,15 @@ int findMuscleActuator(const Model& model, int muscle) {
 
 }  // namespace
 
-bool solveSymmetricPositiveDefinite(int n, double* M, double* b) {
-  // Cholesky M = L Lᵀ, L in the lower triangle.
+int solveSymmetricPositiveDefinite(int n, double* M, double* b) {
+  // Cholesky M = L Lᵀ, L in the lower triangle. A pivot at rounding level
+  // of the largest diagonal entry means a direction nothing resists.
+  double scale = 0;
+  for (int j = 0; j < n; ++j) scale = std::max(scale, std::fabs(M[j * n + j]));
   for (int j = 0; j < n; ++j) {
     double d = M[j * n + j];
     for (int k = 0; k < j; ++k) d -= M[j * n + k] * M[j * n + k];
-    if (!(d > 0)) return false;
+    if (!(d > 1e-13 * scale)) return j;
     const double ljj = std::sqrt(d);
     M[j * n + j] = ljj;
     for (int i = j + 1; i < n; ++i) {
@@ -48,7 +51,7 @@ bool solveSymmetricPositiveDefinite(int n, double* M, double* b) {
     for (int k = i + 1; k < n; ++k) s -= M[k * n + i] * b[k];
     b[i] = s / M[i * n + i];
   }
-  return true;
+  return -1;
 }
 
 std::string IndependentDynamics::findUnsupportedReason(const Model& model) {
@@ -109,6 +112,14 @@ IndependentDynamics::IndependentDynamics(const Model& model, const ActuatorContr
   controlValues_.assign(std::max(model.getNumActuators(), 1), 0.0);
 }
 
+std::string IndependentDynamics::describeSingularity() const {
+  if (singular_ < 0) return "";
+  const int c = elimination_.getIndependentCoordinates()[singular_];
+  return "the mass matrix is singular: nothing resists the motion of " +
+         model_.getDescription().coordinates[c].name +
+         " (do the bodies it moves have mass and inertia?)";
+}
+
 std::string IndependentDynamics::getStatePath(int i) const {
   const ModelDescription& m = model_.getDescription();
   if (i < ni_) return m.getCoordinatePath(elimination_.getIndependentCoordinates()[i]) + "/value";
@@ -162,8 +173,8 @@ void IndependentDynamics::calcDerivative(double t, const double* y, double* ydot
   }
 
   for (int i = 0; i < ni_; ++i) ydot[i] = thetaDot[i];
-  if (ni_ > 0 && !solveSymmetricPositiveDefinite(ni_, M_.data(), rhs))
-    std::fill(rhs, rhs + ni_, std::numeric_limits<double>::quiet_NaN());
+  singular_ = ni_ > 0 ? solveSymmetricPositiveDefinite(ni_, M_.data(), rhs) : -1;
+  if (singular_ >= 0) std::fill(rhs, rhs + ni_, std::numeric_limits<double>::quiet_NaN());
   for (int i = 0; i < ni_; ++i) ydot[ni_ + i] = rhs[i];
 }
 

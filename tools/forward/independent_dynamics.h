@@ -51,8 +51,11 @@ class IndependentDynamics {
   // The OpenSim state path of y[i], for messages.
   std::string getStatePath(int i) const;
 
-  // ydot = f(t, y) (getSize() values). Allocation-free.
+  // ydot = f(t, y) (getSize() values). Allocation-free. If the mass matrix
+  // is singular the accelerations are NaN and describeSingularity() says
+  // which coordinate nothing resists.
   void calcDerivative(double t, const double* y, double* ydot);
+  std::string describeSingularity() const;
 
   // y from a state of the model (taken as it is: project it first), and the
   // locked coordinates' values from it.
@@ -92,13 +95,15 @@ class IndependentDynamics {
   std::vector<MuscleTerm> muscles_;
   std::vector<PathActuatorTerm> pathActuators_;
   std::vector<CoordinateActuatorTerm> coordinateActuators_;
+  int singular_ = -1;  // θ index of the failed pivot at the last evaluation
   // Working storage.
   std::vector<double> q_, qdot_, qddotBias_, C_, M_, rhs_, controlValues_;
 };
 
 // Solves M x = b in place for a symmetric positive definite M (n x n,
-// row-major; overwritten by its Cholesky factor). Returns false if M is not
-// positive definite.
-bool solveSymmetricPositiveDefinite(int n, double* M, double* b);
+// row-major; overwritten by its Cholesky factor). Returns -1, or the index
+// of the first pivot that is not positive (relative to M's largest diagonal
+// entry): M is singular there.
+int solveSymmetricPositiveDefinite(int n, double* M, double* b);
 
 }  // namespace kinesim

@@ -12,8 +12,9 @@ namespace kinesim::detail {
 std::string describeFirstNonFinite(const ForwardSystem& system, const double* y, int n,
                                    const std::string& what);
 
-// Why a state went wrong: its first non-finite component, else the first
-// non-finite derivative there (computed with `ode`), else "".
+// Why a state went wrong: its first non-finite component, else what the
+// system can explain (ForwardSystem::explainDerivativeFailure), else the
+// first non-finite derivative there (computed with `ode`), else "".
 std::string diagnose(ForwardSystem& system, cvode::OdeSystem& ode, double t, const double* y);
 
 // "<method> failed at t = ... s: <what>" plus the diagnosis, if any.

@@ -148,11 +148,26 @@ void InverseKinematicsObjective::buildVariables(const Model& model) {
   }
   const int nv = getNumVariables();
   dqdx_.assign(static_cast<size_t>(nc) * nv, 0.0);
-  for (int c = 0; c < nc; ++c)
-    if (variableIndex_[c] >= 0) dqdx_[static_cast<size_t>(c) * nv + variableIndex_[c]] = 1;
+  derivativeVariables_.assign(nc, {});
+  for (int c = 0; c < nc; ++c) {
+    if (variableIndex_[c] < 0) continue;
+    dqdx_[static_cast<size_t>(c) * nv + variableIndex_[c]] = 1;
+    derivativeVariables_[c].push_back(variableIndex_[c]);
+  }
+  // The variables each computed dependent can move: its independents' and
+  // its deviation.
+  for (int i : eliminationOrder_) {
+    const Coupler& k = couplers_[i];
+    std::vector<int>& vars = derivativeVariables_[k.dependent];
+    for (int c : k.independents)
+      for (int v : derivativeVariables_[c])
+        if (std::find(vars.begin(), vars.end(), v) == vars.end()) vars.push_back(v);
+    if (k.offsetVariable >= 0) vars.push_back(k.offsetVariable);
+    std::sort(vars.begin(), vars.end());
+  }
 
-  numResiduals_ =
-      3 * static_cast<int>(problem_.markers.size()) + static_cast<int>(problem_.coordinateGoals.size());
+  numResiduals_ = 3 * static_cast<int>(problem_.markers.size()) +
+                  static_cast<int>(problem_.coordinateGoals.size());
   if (penalty) {
     constraintScale_ = std::sqrt(problem_.constraintWeight);
     for (int c = 0; c < nc; ++c) {
@@ -196,8 +211,8 @@ void InverseKinematicsObjective::expandVariables(const double* x, double* q) con
   for (int i : eliminationOrder_) {
     const Coupler& k = couplers_[i];
     for (size_t a = 0; a < k.independents.size(); ++a) args[a] = q[k.independents[a]];
-    q[k.dependent] = k.scale * k.function->calcValue(args) +
-                     (k.offsetVariable >= 0 ? x[k.offsetVariable] : 0.0);
+    q[k.dependent] =
+        k.scale * k.function->calcValue(args) + (k.offsetVariable >= 0 ? x[k.offsetVariable] : 0.0);
   }
 }
 
@@ -224,11 +239,11 @@ void InverseKinematicsObjective::calcCoordinates(const double* x, bool withDeriv
     const int na = static_cast<int>(k.independents.size());
     for (int i = 0; i < na; ++i) args[i] = q_[k.independents[i]];
     double* row = &dqdx_[static_cast<size_t>(k.dependent) * nv];
-    std::fill(row, row + nv, 0.0);
+    for (int v : derivativeVariables_[k.dependent]) row[v] = 0;
     for (int i = 0; i < na; ++i) {
       const double d = k.scale * k.function->calcPartialDerivative(&i, 1, args);
       const double* src = &dqdx_[static_cast<size_t>(k.independents[i]) * nv];
-      for (int v = 0; v < nv; ++v) row[v] += d * src[v];
+      for (int v : derivativeVariables_[k.independents[i]]) row[v] += d * src[v];
     }
     if (k.offsetVariable >= 0) row[k.offsetVariable] += 1;
   }
@@ -239,9 +254,8 @@ void InverseKinematicsObjective::addCoordinateDerivative(int c, double a, double
   if (v >= 0) {
     row[v] += a;
   } else if (roles_[c] == Role::Dependent) {
-    const int nv = getNumVariables();
-    const double* d = &dqdx_[static_cast<size_t>(c) * nv];
-    for (int j = 0; j < nv; ++j) row[j] += a * d[j];
+    const double* d = &dqdx_[static_cast<size_t>(c) * getNumVariables()];
+    for (int j : derivativeVariables_[c]) row[j] += a * d[j];
   }
 }
 
@@ -425,15 +439,16 @@ bool InverseKinematicsObjective::addSecondOrderTerm(double* H) {
 
   // Computed dependents: Qᵀ H_q Q + Σ_c (∂½‖r‖²/∂q_c) ∂²q_c/∂x², Q = ∂q/∂x.
   for (int c = 0; c < nc; ++c) {
-    if (hessianQ_[c * nc + c] == 0 && roles_[c] == Role::Fixed) continue;
+    const std::vector<int>& vc = derivativeVariables_[c];
+    if (vc.empty()) continue;
     const double* Qc = &dqdx_[static_cast<size_t>(c) * nv];
     for (int d = 0; d < nc; ++d) {
       const double h = hessianQ_[c * nc + d];
       if (h == 0) continue;
       const double* Qd = &dqdx_[static_cast<size_t>(d) * nv];
-      for (int a = 0; a < nv; ++a) {
-        if (Qc[a] == 0) continue;
-        for (int b = 0; b < nv; ++b) H[a * nv + b] += h * Qc[a] * Qd[b];
+      for (int a : vc) {
+        const double ha = h * Qc[a];
+        for (int b : derivativeVariables_[d]) H[a * nv + b] += ha * Qd[b];
       }
     }
   }
@@ -472,24 +487,30 @@ bool InverseKinematicsObjective::addSecondOrderTerm(double* H) {
     const int na = static_cast<int>(cp.independents.size());
     for (int a = 0; a < na; ++a) args[a] = q_[cp.independents[a]];
     double* curv = &curvatureQ_[cp.dependent * block];
-    std::fill(curv, curv + block, 0.0);
+    const std::vector<int>& vd = derivativeVariables_[cp.dependent];
+    for (int u : vd)
+      for (int v : vd) curv[u * nv + v] = 0;
     for (int a = 0; a < na; ++a) {
       const int ca = cp.independents[a];
       const double fa = cp.scale * cp.function->calcPartialDerivative(&a, 1, args);
+      const std::vector<int>& va = derivativeVariables_[ca];
       if (roles_[ca] == Role::Dependent)
-        for (size_t i = 0; i < block; ++i) curv[i] += fa * curvatureQ_[ca * block + i];
+        for (int u : va)
+          for (int v : va) curv[u * nv + v] += fa * curvatureQ_[ca * block + u * nv + v];
       const double* Qa = &dqdx_[static_cast<size_t>(ca) * nv];
       for (int b = 0; b < na; ++b) {
         const int ab[2] = {a, b};
         const double fab = cp.scale * cp.function->calcPartialDerivative(ab, 2, args);
         if (fab == 0) continue;
-        const double* Qb = &dqdx_[static_cast<size_t>(cp.independents[b]) * nv];
-        for (int u = 0; u < nv; ++u)
-          for (int v = 0; v < nv; ++v) curv[u * nv + v] += fab * Qa[u] * Qb[v];
+        const int cb = cp.independents[b];
+        const double* Qb = &dqdx_[static_cast<size_t>(cb) * nv];
+        for (int u : va)
+          for (int v : derivativeVariables_[cb]) curv[u * nv + v] += fab * Qa[u] * Qb[v];
       }
     }
     const double gc = gradientQ_[cp.dependent];
-    for (size_t i = 0; i < block; ++i) H[i] += gc * curv[i];
+    for (int u : vd)
+      for (int v : vd) H[u * nv + v] += gc * curv[u * nv + v];
   }
   return true;
 }
@@ -523,8 +544,8 @@ std::vector<double> InverseKinematicsObjective::calcConstraintErrors(const doubl
     out.push_back(k.scale * k.function->calcValue(args) - q[k.dependent]);
   }
   for (size_t c = 0; c < roles_.size(); ++c) {
-    const bool lockRow = std::find(lockRows_.begin(), lockRows_.end(), static_cast<int>(c)) !=
-                         lockRows_.end();
+    const bool lockRow =
+        std::find(lockRows_.begin(), lockRows_.end(), static_cast<int>(c)) != lockRows_.end();
     const bool heldLock = eliminate_ && roles_[c] == Role::Fixed && !prescribedFunctions_[c] &&
                           !problem_.lockedWithTask[c];
     if (lockRow || heldLock) out.push_back(q[c] - lockValues_[c]);

@@ -110,8 +110,8 @@ class InverseKinematicsObjective : public LeastSquaresProblem {
   std::vector<int> variableIndex_;  // per coordinate, -1 if not a variable
   std::vector<int> variableCoordinates_;
   std::vector<double> lower_, upper_;
-  std::vector<double> fixedValues_;  // per coordinate (Fixed: the held value)
-  std::vector<double> lockValues_;   // per coordinate (the lock's value)
+  std::vector<double> fixedValues_;               // per coordinate (Fixed: the held value)
+  std::vector<double> lockValues_;                // per coordinate (the lock's value)
   std::vector<FunctionPtr> prescribedFunctions_;  // per coordinate, null if none
   std::vector<Coupler> couplers_;                 // enforced, file order
   std::vector<int> eliminationOrder_;             // eliminated couplers, dependency order
@@ -124,22 +124,24 @@ class InverseKinematicsObjective : public LeastSquaresProblem {
   std::vector<fast::Vec3> observed_;
   std::vector<bool> isObserved_;
   std::vector<fast::Vec3> stations_;  // each marker in its body
-  std::vector<double> markerScale_;  // √(w_i/Σw), 0 if not observed
-  std::vector<double> references_;   // per coordinate goal
+  std::vector<double> markerScale_;   // √(w_i/Σw), 0 if not observed
+  std::vector<double> references_;    // per coordinate goal
   double prescribedTime_ = 0;
   int numObserved_ = 0;
 
   // Workspace.
   std::vector<double> q_;
-  std::vector<double> dqdx_;  // Infinity: nc x nv, row-major
-  std::vector<double> residuals_;         // the latest calcResiduals' r
+  std::vector<double> dqdx_;  // ∂q/∂x: nc x nv, row-major
+  // Per coordinate, the variables its row of ∂q/∂x can be nonzero in.
+  std::vector<std::vector<int>> derivativeVariables_;
+  std::vector<double> residuals_;           // the latest calcResiduals' r
   std::vector<fast::Vec3> markerForce_;     // e_i per marker (0 if unobserved)
   std::vector<fast::Vec3> markerPoint_;     // p_i
   std::vector<fast::Vec3> subtreeForce_;    // per joint: Σ e_i outboard
   std::vector<fast::Mat33> subtreeMoment_;  // per joint: Σ p_i e_iᵀ outboard
-  std::vector<double> hessianQ_;     // nc x nc
-  std::vector<double> gradientQ_;    // nc: ∂(½‖r‖²)/∂q, Infinity only
-  std::vector<double> curvatureQ_;   // Infinity: per coordinate nv x nv, ∂²q/∂x²
+  std::vector<double> hessianQ_;            // nc x nc
+  std::vector<double> gradientQ_;           // nc: ∂(½‖r‖²)/∂q, Infinity only
+  std::vector<double> curvatureQ_;          // Infinity: per coordinate nv x nv, ∂²q/∂x²
 };
 
 }  // namespace kinesim

@@ -24,8 +24,8 @@ FunctionPtr makeFileReference(const Model& model, const Table& table, int coordi
   const int col = table.findColumnIndex(cd.name);
   if (col < 0)
     throw Error(where + ": the coordinate task '" + cd.name +
-                "' takes its values from_file, but the coordinate file has no column '" +
-                cd.name + "'.");
+                "' takes its values from_file, but the coordinate file has no column '" + cd.name +
+                "'.");
   if (table.getNumRows() < 6)
     throw Error(where + ": the coordinate file has " + std::to_string(table.getNumRows()) +
                 " row(s); a from_file task needs at least 6 to fit its quintic spline.");
@@ -44,8 +44,7 @@ FunctionPtr makeFileReference(const Model& model, const Table& table, int coordi
 
 }  // namespace
 
-InverseKinematicsProblem buildInverseKinematicsProblem(const Model& model,
-                                                       const MarkerData& data,
+InverseKinematicsProblem buildInverseKinematicsProblem(const Model& model, const MarkerData& data,
                                                        const Table* coordinates,
                                                        const std::vector<IKTask>& tasks,
                                                        double constraintWeight,

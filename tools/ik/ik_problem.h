@@ -52,11 +52,8 @@ struct InverseKinematicsProblem {
 // column in it (GCVSpline needs at least 6 rows). `coordinates` may be null
 // when no coordinate file was given; its rotational columns are converted
 // from degrees (see the .cpp for files that say inDegrees=no).
-InverseKinematicsProblem buildInverseKinematicsProblem(const Model& model,
-                                                       const MarkerData& markers,
-                                                       const Table* coordinates,
-                                                       const std::vector<IKTask>& tasks,
-                                                       double constraintWeight,
-                                                       const std::string& where);
+InverseKinematicsProblem buildInverseKinematicsProblem(
+    const Model& model, const MarkerData& markers, const Table* coordinates,
+    const std::vector<IKTask>& tasks, double constraintWeight, const std::string& where);
 
 }  // namespace kinesim

@@ -35,9 +35,9 @@ double readWeight(const xml::Document& d, const Element* task, const char* name)
 
 IKCoordinateValueType parseValueType(const xml::Document& d, const Element* e,
                                      const std::string& text) {
-  for (IKCoordinateValueType t : {IKCoordinateValueType::DefaultValue,
-                                  IKCoordinateValueType::ManualValue,
-                                  IKCoordinateValueType::FromFile})
+  for (IKCoordinateValueType t :
+       {IKCoordinateValueType::DefaultValue, IKCoordinateValueType::ManualValue,
+        IKCoordinateValueType::FromFile})
     if (text == getIKCoordinateValueTypeName(t)) return t;
   xml::fail(d, e,
             "'" + text + "' is not a value_type; use default_value, manual_value or from_file.");
@@ -81,9 +81,17 @@ void readTaskSet(const xml::Document& d, const Element* taskSet, InverseKinemati
     return;
   }
   const std::string path = resolveRelativeTo(d.path, file);
-  const xml::Document td = xml::loadDocument(path);
+  xml::Document td;
+  try {
+    td = xml::loadDocument(path);
+  } catch (const Error& error) {
+    xml::fail(d, taskSet,
+              std::string("names the task-set file '") + file +
+                  "', which cannot be read: " + error.what());
+  }
   const Element* root = td.getRoot();
-  const Element* set = std::string(root->Name()) == "IKTaskSet" ? root : root->FirstChildElement("IKTaskSet");
+  const Element* set =
+      std::string(root->Name()) == "IKTaskSet" ? root : root->FirstChildElement("IKTaskSet");
   if (!set) xml::fail(td, root, "holds no <IKTaskSet>.");
   readTasks(td, set, s);
 }
@@ -95,8 +103,7 @@ void readTimeRange(const xml::Document& d, const Element* tool, InverseKinematic
   if (text.empty()) {
     // OpenSim ignores an empty list property with this warning and keeps
     // the default (the whole marker file).
-    log::warn(xml::describe(d, e) +
-              " is empty; the whole time range of the marker file is used.");
+    log::warn(xml::describe(d, e) + " is empty; the whole time range of the marker file is used.");
     return;
   }
   const std::vector<double> v = xml::parseNumbers(d, e, text);
@@ -105,8 +112,9 @@ void readTimeRange(const xml::Document& d, const Element* tool, InverseKinematic
               "needs two numbers, start and end time, found " + std::to_string(v.size()) + ".");
   if (std::isnan(v[0]) || std::isnan(v[1]) || v[0] > v[1])
     xml::fail(d, e,
-              "'" + text + "' is not a time range: give the start time, then an end time "
-              "that is not before it.");
+              "'" + text +
+                  "' is not a time range: give the start time, then an end time "
+                  "that is not before it.");
   s.timeRange = {v[0], v[1]};
 }
 
@@ -175,7 +183,7 @@ bool InverseKinematicsSettings::operator==(const InverseKinematicsSettings& o) c
 }
 
 InverseKinematicsSettings readInverseKinematicsSettings(const std::string& path) {
-  return parseInverseKinematicsSettings(readTextFile(path), path);
+  return parseInverseKinematicsSettings(xml::readXmlText(path), path);
 }
 
 InverseKinematicsSettings parseInverseKinematicsSettings(const std::string& text,
@@ -232,8 +240,7 @@ void validateInverseKinematicsSettings(const InverseKinematicsSettings& s) {
     if (t.type == IKTaskType::Coordinate && !std::isfinite(t.value))
       throw Error(where + ": the coordinate task '" + t.name + "' has a value that is not finite.");
     if (!seen.insert({static_cast<int>(t.type), t.name}).second)
-      throw Error(where + ": the " + std::string(kind) + " task '" + t.name +
-                  "' is listed twice.");
+      throw Error(where + ": the " + std::string(kind) + " task '" + t.name + "' is listed twice.");
   }
 }
 

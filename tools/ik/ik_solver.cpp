@@ -60,8 +60,8 @@ InverseKinematicsSolver::~InverseKinematicsSolver() = default;
 
 void InverseKinematicsSolver::rebuild() {
   const Table* coords = coordinates_.getNumColumns() > 0 ? &coordinates_ : nullptr;
-  auto problem = std::make_unique<InverseKinematicsProblem>(buildInverseKinematicsProblem(
-      model_, markers_, coords, tasks_, constraintWeight_, where_));
+  auto problem = std::make_unique<InverseKinematicsProblem>(
+      buildInverseKinematicsProblem(model_, markers_, coords, tasks_, constraintWeight_, where_));
   objective_ = std::make_unique<InverseKinematicsObjective>(model_, *problem);
   problem_ = std::move(problem);
   observed_.assign(problem_->markers.size(), SimTK::Vec3(SimTK::NaN));
@@ -99,8 +99,7 @@ void InverseKinematicsSolver::setTaskWeight(IKTaskType type, const std::string& 
   setTasks(tasks);
 }
 
-void InverseKinematicsSolver::setTaskApplied(IKTaskType type, const std::string& name,
-                                             bool apply) {
+void InverseKinematicsSolver::setTaskApplied(IKTaskType type, const std::string& name, bool apply) {
   std::vector<IKTask> tasks = tasks_;
   for (IKTask& t : tasks)
     if (t.type == type && t.name == name) t.apply = apply;
@@ -140,6 +139,20 @@ void InverseKinematicsSolver::setFrame(int row, double prescribedTime) {
   const std::vector<Vec3d>& positions = markers_.positions[row];
   for (size_t k = 0; k < problem_->markers.size(); ++k) {
     const Vec3d& p = positions[problem_->markers[k].fileColumn];
+    // Lab volumes are metres across: a marker a kilometre away is a damaged
+    // value or wrong units, and fitting it would give a meaningless pose
+    // with a finite-looking error.
+    constexpr double kFarthestPlausibleMarker = 1000;  // m
+    const double distance = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    if (distance > kFarthestPlausibleMarker)
+      throw Error(markers_.sourcePath + ": frame " +
+                  std::to_string(row < static_cast<int>(markers_.frameNumbers.size())
+                                     ? markers_.frameNumbers[row]
+                                     : row + 1) +
+                  " (t = " + xml::formatNumber(markers_.times[row]) + "): marker '" +
+                  problem_->markers[k].name + "' is " + xml::formatNumber(distance) +
+                  " m from the origin; a value this large is damaged data or wrong Units. "
+                  "Fix the value, or blank it to mark the marker missing in this frame.");
     observed_[k] = SimTK::Vec3(p[0], p[1], p[2]);
   }
   objective_->setFrame(markers_.times[row], prescribedTime, observed_.data());
@@ -169,7 +182,8 @@ IKSolution InverseKinematicsSolver::solve(const ProgressCallback& progress, bool
     setFrame(row, prescribedTime);
     if (objective_->getNumObservedMarkers() == 0)
       log::warn(where_ + ": no marker in use is observed in frame " + std::to_string(row) +
-                " (t = " + xml::formatNumber(t) + "); only the coordinate tasks and constraints "
+                " (t = " + xml::formatNumber(t) +
+                "); only the coordinate tasks and constraints "
                 "set its pose.");
     IKFrame f;
     solveCurrentFrame(row, x, f);

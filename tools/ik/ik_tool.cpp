@@ -43,7 +43,8 @@ std::unique_ptr<Model> loadIKModel(const InverseKinematicsSettings& s) {
 MarkerData loadIKMarkers(const InverseKinematicsSettings& s) {
   const std::string path = findInput(s, s.markerFile, "marker_file");
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext != ".trc")
     throw Error(describeSetup(s) + ": the marker_file '" + s.markerFile +
                 "' is not a .trc file; Kinesim reads marker data from .trc files.");
@@ -61,9 +62,9 @@ InverseKinematicsResults run(const InverseKinematicsSettings& settings,
   const auto start = std::chrono::steady_clock::now();
   InverseKinematicsResults results;
   results.solution = solver.solve(progress, settings.reportErrors);
-  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                      std::chrono::steady_clock::now() - start)
-                      .count();
+  const auto ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - start)
+          .count();
   results.coordinates = makeIKCoordinatesTable(solver.getModel(), results.solution);
   if (settings.reportErrors) results.markerErrors = makeIKMarkerErrorsTable(results.solution);
   if (settings.reportMarkerLocations)

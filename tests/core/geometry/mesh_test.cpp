@@ -161,10 +161,10 @@ TEST(MeshTest, GarbageBytes) {
     x = x * 1103515245u + 12345u;
     garbage.push_back(static_cast<char>(x >> 24));
   }
-  expectError(writeCase(dir, "garbage.vtp", garbage), "malformed XML");
-  expectError(writeCase(dir, "garbage.stl", garbage), "cannot read the mesh");
+  expectError(writeCase(dir, "garbage.vtp", garbage), "must start with <");
+  expectError(writeCase(dir, "garbage.stl", garbage), "is neither an ascii STL");
   // Simbody's OBJ reader skips lines it does not know: nothing at all.
-  expectError(writeCase(dir, "garbage.obj", garbage), "holds no mesh");
+  expectError(writeCase(dir, "garbage.obj", garbage), "holds binary data");
   expectError(writeCase(dir, "text.obj", "this is not\na mesh\n"), "holds no mesh");
 }
 
@@ -173,7 +173,7 @@ TEST(MeshTest, TruncatedObjAndStl) {
   const std::string obj = test::readFile(getFixture("cube.obj"));
   // Cut inside a vertex line and inside a face line.
   expectError(writeCase(dir, "cut_vertex.obj", obj.substr(0, obj.find("v 0 1 1") + 5)),
-              "invalid vertex description");
+              "a vertex lists 2 coordinate(s)");
   expectError(writeCase(dir, "cut_face.obj", obj.substr(0, obj.find("f 1 3 7 5") + 5)),
               ":17: a face lists 2 vertices");
   // Inside the first facet line, a vertex line and an "endloop".
@@ -190,7 +190,7 @@ TEST(MeshTest, TruncatedObjAndStl) {
   EXPECT_TRUE(log.contains("has no 'endsolid' line; the file may be truncated")) << log.getText();
   const std::string binary = test::readFile(getFixture("tetrahedron_binary.stl"));
   for (size_t cut : {size_t(40), size_t(100), binary.size() - 10}) {
-    expectError(writeCase(dir, "cut_binary.stl", binary.substr(0, cut)), "cannot read the mesh");
+    expectError(writeCase(dir, "cut_binary.stl", binary.substr(0, cut)), "is neither an ascii STL");
   }
 }
 
@@ -226,7 +226,7 @@ TEST(MeshTest, NonFiniteCoordinates) {
   const std::string dir = test::makeOutputDir("mesh_test_nan");
   // Simbody's readers reject "nan" text themselves.
   expectError(writeCase(dir, "nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
-              "invalid vertex description");
+              "non-finite coordinate");
   // Binary STL: caught before Simbody (its vertex merging orders by value).
   std::string stl = test::readFile(getFixture("tetrahedron_binary.stl"));
   const float nan = std::numeric_limits<float>::quiet_NaN();

@@ -65,7 +65,8 @@ TEST_F(Leg39Kinematics, SpeedsFollowCouplersAndGiveMarkerVelocities) {
   setCoordinateValue(*model, a, coord("knee_angle_r"), -0.8 + h);
   setCoordinateValue(*model, b, coord("knee_angle_r"), -0.8 - h);
   const double slope = (getCoordinateValue(*model, a, coord("pat_angle_r")) -
-                        getCoordinateValue(*model, b, coord("pat_angle_r"))) / (2 * h);
+                        getCoordinateValue(*model, b, coord("pat_angle_r"))) /
+                       (2 * h);
   EXPECT_NEAR(getCoordinateSpeed(*model, s, coord("pat_angle_r")), 2.0 * slope, 1e-6);
   // Marker velocity equals the time derivative of its position along q + dt*qdot.
   const int heel = model->getDescription().findMarker("R.Heel");
@@ -78,7 +79,8 @@ TEST_F(Leg39Kinematics, SpeedsFollowCouplersAndGiveMarkerVelocities) {
     setCoordinateValueRaw(*model, minus, c, q - dt * u);
   }
   const SimTK::Vec3 fd = (calcMarkerLocationInGround(*model, plus, heel) -
-                          calcMarkerLocationInGround(*model, minus, heel)) / (2 * dt);
+                          calcMarkerLocationInGround(*model, minus, heel)) /
+                         (2 * dt);
   EXPECT_LT((v - fd).norm(), 1e-6);
   EXPECT_GT(v.norm(), 0.1);
 }

@@ -21,7 +21,8 @@ std::unique_ptr<Model> leg39() {
 
 TEST(MotionPose, PosesFromTheIkMotionAndInterpolates) {
   const auto model = leg39();
-  const Table ik = readStorage(test::getSharedPath("reference/leg39_ik/opensim_results/leg39_swing_ik.sto"));
+  const Table ik =
+      readStorage(test::getSharedPath("reference/leg39_ik/opensim_results/leg39_swing_ik.sto"));
   const MotionColumns cols = findMotionColumns(*model, ik);
   EXPECT_EQ(cols.getNumMatched(), 14);
   EXPECT_TRUE(cols.inDegrees);

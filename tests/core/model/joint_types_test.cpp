@@ -15,15 +15,19 @@ std::unique_ptr<Model> makeModel(const std::string& type, int ncoords) {
   std::string coords;
   for (int i = 0; i < ncoords; ++i)
     coords += "<Coordinate name=\"q" + std::to_string(i) + "\"><range>-9 9</range></Coordinate>";
-  const std::string text = R"(<OpenSimDocument Version="40000"><Model name="m"><Ground name="ground"/>
+  const std::string text =
+      R"(<OpenSimDocument Version="40000"><Model name="m"><Ground name="ground"/>
 <BodySet><objects><Body name="b"><mass>1</mass><inertia>1 1 1 0 0 0</inertia></Body></objects></BodySet>
-<JointSet><objects><)" + type + R"( name="j">
+<JointSet><objects><)" +
+      type + R"( name="j">
 <socket_parent_frame>p_off</socket_parent_frame><socket_child_frame>c_off</socket_child_frame>
-<coordinates>)" + coords + R"(</coordinates>
+<coordinates>)" +
+      coords + R"(</coordinates>
 <frames>
 <PhysicalOffsetFrame name="p_off"><socket_parent>/ground</socket_parent><translation>0.1 0.2 0.3</translation><orientation>0.3 -0.2 0.1</orientation></PhysicalOffsetFrame>
 <PhysicalOffsetFrame name="c_off"><socket_parent>/bodyset/b</socket_parent><translation>-0.05 0.04 0.02</translation><orientation>-0.1 0.25 0.4</orientation></PhysicalOffsetFrame>
-</frames></)" + type + R"(></objects></JointSet></Model></OpenSimDocument>)";
+</frames></)" +
+      type + R"(></objects></JointSet></Model></OpenSimDocument>)";
   OsimReadOptions o;
   o.logWarnings = false;
   return std::make_unique<Model>(parseOsim(text, "joint.osim", o));
@@ -39,7 +43,8 @@ SimTK::Rotation rot(int axis, double angle) {
   return SimTK::Rotation(angle, SimTK::CoordinateAxis(axis));
 }
 
-void expectPose(const std::string& type, const std::vector<double>& q, const SimTK::Transform& X_FM) {
+void expectPose(const std::string& type, const std::vector<double>& q,
+                const SimTK::Transform& X_FM) {
   const auto model = makeModel(type, static_cast<int>(q.size()));
   ASSERT_EQ(model->getNumCoordinates(), static_cast<int>(q.size())) << type;
   SimTK::State s = model->getDefaultState();
@@ -64,8 +69,7 @@ TEST(JointTypes, EachMovesItsChildAsOpenSimDefines) {
              SimTK::Transform(rot(0, a) * rot(1, b) * rot(2, c), SimTK::Vec3(0)));
   expectPose("FreeJoint", {a, b, c, 0.3, -0.2, 0.5},
              SimTK::Transform(rot(0, a) * rot(1, b) * rot(2, c), SimTK::Vec3(0.3, -0.2, 0.5)));
-  expectPose("PlanarJoint", {a, 0.3, -0.2},
-             SimTK::Transform(rot(2, a), SimTK::Vec3(0.3, -0.2, 0)));
+  expectPose("PlanarJoint", {a, 0.3, -0.2}, SimTK::Transform(rot(2, a), SimTK::Vec3(0.3, -0.2, 0)));
 }
 
 TEST(JointTypes, MotionTypesFollowTheJoint) {

@@ -15,7 +15,8 @@ namespace {
 // A 10 kg block on a slider along ground x, pulled toward the origin by one
 // Thelen muscle and pushed by a coordinate actuator; no gravity.
 std::string sliderModel(bool locked) {
-  return std::string(R"(<OpenSimDocument Version="40000"><Model name="slider"><Ground name="ground"/>
+  return std::string(
+             R"(<OpenSimDocument Version="40000"><Model name="slider"><Ground name="ground"/>
 <gravity>0 0 0</gravity>
 <BodySet><objects><Body name="block"><mass>10</mass><inertia>1 1 1 0 0 0</inertia></Body></objects></BodySet>
 <JointSet><objects><SliderJoint name="slide">
@@ -71,8 +72,8 @@ TEST(MuscleSystem, IsometricMuscleReachesThePredictedForce) {
   Thelen2003Muscle::Dynamics dyn;
   model->calcMuscleDynamics(end, 0, dyn);
   EXPECT_NEAR(dyn.fiberVelocity, 0.0, 1e-6);
-  const double predicted = (dyn.activeForceLengthMultiplier + dyn.passiveForceMultiplier) *
-                           dyn.cosPennationAngle * 1000;
+  const double predicted =
+      (dyn.activeForceLengthMultiplier + dyn.passiveForceMultiplier) * dyn.cosPennationAngle * 1000;
   EXPECT_NEAR(dyn.tendonForce, predicted, 1e-3);
   EXPECT_GT(dyn.tendonForce, 300);
   // The slider stayed locked.

@@ -264,8 +264,8 @@ TEST(OsimReader, Version30000LayoutMatchesVersion40000) {
   }
   Model a(v3), b(v4);
   SimTK::State sa = a.getDefaultState(), sb = b.getDefaultState();
-  const double pose[14] = {0, 0.03, -1.13, 0.04, 0.2, -0.9, 0.004, -0.47, 0.3, 0.045, -0.023,
-                           0.1, 0, 0};
+  const double pose[14] = {0,     0.03, -1.13, 0.04,   0.2, -0.9, 0.004,
+                           -0.47, 0.3,  0.045, -0.023, 0.1, 0,    0};
   for (int c = 0; c < 14; ++c) {
     sa.updQ()[a.getCoordinateQIndex(c)] = pose[c];
     sb.updQ()[b.getCoordinateQIndex(c)] = pose[c];
@@ -274,11 +274,11 @@ TEST(OsimReader, Version30000LayoutMatchesVersion40000) {
   b.getSystem().realize(sb, SimTK::Stage::Position);
   for (int mk = 0; mk < a.getNumMarkers(); ++mk) {
     const MarkerDescription& m3 = v3.markers[mk];
-    const SimTK::Vec3 pa = a.getMobilizedBody(m3.frame.body).getBodyTransform(sa) *
-                           m3.getLocationInBody();
+    const SimTK::Vec3 pa =
+        a.getMobilizedBody(m3.frame.body).getBodyTransform(sa) * m3.getLocationInBody();
     const MarkerDescription& m4 = v4.markers[mk];
-    const SimTK::Vec3 pb = b.getMobilizedBody(m4.frame.body).getBodyTransform(sb) *
-                           m4.getLocationInBody();
+    const SimTK::Vec3 pb =
+        b.getMobilizedBody(m4.frame.body).getBodyTransform(sb) * m4.getLocationInBody();
     EXPECT_LT((pa - pb).norm(), 1e-12) << m3.name;
   }
 }

@@ -61,10 +61,10 @@ void compareModels(const std::string& relative) {
     }
     // Inverse dynamics with the same applied forces (gravity) and udot.
     SimTK::Vector ta, tb;
-    const SimTK::Vector_<SimTK::SpatialVec>& Fa = ours.getSystem().getRigidBodyForces(
-        a, SimTK::Stage::Dynamics);
-    const SimTK::Vector_<SimTK::SpatialVec>& Fb = theirs.getSystem().getRigidBodyForces(
-        b, SimTK::Stage::Dynamics);
+    const SimTK::Vector_<SimTK::SpatialVec>& Fa =
+        ours.getSystem().getRigidBodyForces(a, SimTK::Stage::Dynamics);
+    const SimTK::Vector_<SimTK::SpatialVec>& Fb =
+        theirs.getSystem().getRigidBodyForces(b, SimTK::Stage::Dynamics);
     ours.getMatter().calcResidualForceIgnoringConstraints(a, SimTK::Vector(a.getNU(), 0.0), Fa,
                                                           udot, ta);
     theirs.getMatter().calcResidualForceIgnoringConstraints(b, SimTK::Vector(b.getNU(), 0.0), Fb,

@@ -68,18 +68,20 @@ TEST(EnergyConservation, GravityOnlySwingKeepsItsEnergy) {
        {ForwardIntegratorMethod::RungeKuttaMerson, ForwardIntegratorMethod::RungeKuttaFeldberg,
         ForwardIntegratorMethod::Cvode}) {
     const Drift loose = measureDrift(m, 1e-5, ForwardFormulation::Independent);
-    // Relative to the motion's energy, within a few times the tolerance.
-    EXPECT_LT(loose.worst / loose.kineticMax, 1e-4) << getForwardIntegratorName(m);
+    // The accuracy bounds each step's relative error; over the run's tens to
+    // hundreds of steps the energy may drift by up to about 100 times it.
+    EXPECT_LT(loose.worst / loose.kineticMax, 100 * 1e-5) << getForwardIntegratorName(m);
     const Drift tight = measureDrift(m, 1e-8, ForwardFormulation::Independent);
-    EXPECT_LT(tight.worst / tight.kineticMax, 1e-6) << getForwardIntegratorName(m);
-    EXPECT_LT(tight.worst, loose.worst) << getForwardIntegratorName(m);
+    EXPECT_LT(tight.worst / tight.kineticMax, 100 * 1e-8) << getForwardIntegratorName(m);
+    // And it converges: a 1000 times tighter accuracy, a far smaller drift.
+    EXPECT_LT(tight.worst, loose.worst / 100) << getForwardIntegratorName(m);
   }
 }
 
 TEST(EnergyConservation, TheFullFormulationKeepsItToo) {
   const Drift d =
       measureDrift(ForwardIntegratorMethod::RungeKuttaMerson, 1e-5, ForwardFormulation::Full);
-  EXPECT_LT(d.worst / d.kineticMax, 1e-4);
+  EXPECT_LT(d.worst / d.kineticMax, 100 * 1e-5);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // progress in simulated time, reporting intervals, OpenSim's file layout.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -151,22 +152,22 @@ TEST(ForwardRun, CancellingKeepsWhatWasComputedInAPartialFile) {
   } catch (const Cancelled& e) {
     message = e.what();
   }
-  const std::string partial = s.getResultsDirectory() + "/" + s.name + "_states.partial.sto";
+  const std::string dir = s.getResultsDirectory();
+  const std::string partial = (fs::path(dir) / (s.name + "_states.partial.sto")).string();
   EXPECT_NE(message.find("cancelled at t = 0.1"), std::string::npos) << message;
   EXPECT_NE(message.find(partial), std::string::npos) << message;
   const Table kept = readStorage(partial);
   EXPECT_GE(kept.getTimes().back(), 0.1);
   EXPECT_LT(kept.getTimes().back(), 0.102);  // within one step
   EXPECT_EQ(kept.getTimes().front(), s.initialTime);
-  EXPECT_TRUE(fs::exists(s.getResultsDirectory() + "/" + s.name + "_controls.partial.sto"));
+  EXPECT_TRUE(fs::exists(fs::path(dir) / (s.name + "_controls.partial.sto")));
   expectEarlierResultsUntouched(s);
   // A second cancelled run does not overwrite the first one's partial file.
   EXPECT_THROW(run(s, cancelAfter(0.05)), Cancelled);
   EXPECT_EQ(readStorage(partial).getNumRows(), kept.getNumRows());
-  EXPECT_LT(readStorage(s.getResultsDirectory() + "/" + s.name + "_states.partial.1.sto")
-                .getTimes()
-                .back(),
-            0.06);
+  EXPECT_LT(
+      readStorage((fs::path(dir) / (s.name + "_states.partial.1.sto")).string()).getTimes().back(),
+      0.06);
 }
 
 // A leg whose foot has no mass: nothing resists the ankle muscles, so the
@@ -191,12 +192,34 @@ TEST(ForwardRun, AnIntegratorFailureNamesTheTimeAndTheState) {
       FAIL() << "a massless foot integrated";
     } catch (const ForwardIntegrationError& e) {
       const std::string what = e.what();
+      std::printf("%s\n", what.c_str());
       EXPECT_NE(what.find("failed at t = "), std::string::npos) << what;
-      EXPECT_NE(what.find("ankle_angle_r"), std::string::npos) << what;
+      EXPECT_NE(what.find("nothing resists the motion of ankle_angle_r"), std::string::npos)
+          << what;
       EXPECT_NE(what.find(".partial.sto"), std::string::npos) << what;
     }
     expectEarlierResultsUntouched(s);
   }
+}
+
+// CVODE held to a minimum step far too large for the accuracy asked fails
+// its error test at that step size and says when.
+TEST(ForwardRun, AStepBelowTheMinimumStopsWithTheTime) {
+  ForwardSettings s = prepareRun("minimum_step");
+  s.integrator = ForwardIntegratorMethod::Cvode;
+  s.integratorErrorTolerance = 1e-12;
+  s.minimumIntegratorStepSize = 0.02;
+  s.maximumIntegratorStepSize = 0.05;
+  try {
+    run(s);
+    FAIL() << "integrated with steps of 0.02 s at accuracy 1e-12";
+  } catch (const ForwardIntegrationError& e) {
+    const std::string what = e.what();
+    std::printf("%s\n", what.c_str());
+    EXPECT_NE(what.find("CVODE integrator failed at t = "), std::string::npos) << what;
+    EXPECT_GE(e.getTime(), s.initialTime);
+  }
+  expectEarlierResultsUntouched(s);
 }
 
 TEST(ForwardRun, ReportsAtAFixedIntervalWhenAsked) {
@@ -206,7 +229,7 @@ TEST(ForwardRun, ReportsAtAFixedIntervalWhenAsked) {
     s.integrator = method;
     s.reportInterval = 0.05;
     const ForwardResults r = run(s);
-    ASSERT_EQ(r.states.getNumRows(), 11) << getForwardIntegratorName(method);  // 0.45 s / 0.05 + 1
+    ASSERT_EQ(r.states.getNumRows(), 10) << getForwardIntegratorName(method);  // 0.45 s / 0.05 + 1
     for (int i = 0; i < r.states.getNumRows() - 1; ++i)
       EXPECT_NEAR(r.states.getTime(i), s.initialTime + 0.05 * i, 1e-12);
     EXPECT_DOUBLE_EQ(r.states.getTimes().back(), s.finalTime);
@@ -234,7 +257,7 @@ TEST(ForwardRun, WritesOpenSimsLayout) {
   };
   for (const std::string& f :
        {s.name + "_states.sto", s.name + "_controls.sto", s.name + "_states_degrees.mot"})
-    EXPECT_EQ(header(s.getResultsDirectory() + "/" + f), header(reference + f)) << f;
+    EXPECT_EQ(header((fs::path(s.getResultsDirectory()) / f).string()), header(reference + f)) << f;
   // The first row is OpenSim's first row: the same projected initial state.
   const Table ours = readStorage(s.getStatesOutputPath());
   const Table theirs = readStorage(reference + s.name + "_states.sto");

@@ -113,7 +113,7 @@ TEST(IndependentDynamics, FreePelvisLeg39MatchesSimbodysConstrainedSystem) {
 TEST(IndependentDynamics, CholeskySolvesASmallSystem) {
   double M[9] = {4, 2, 0.4, 2, 5, 1, 0.4, 1, 3};
   double b[3] = {1, 2, 3};
-  ASSERT_TRUE(solveSymmetricPositiveDefinite(3, M, b));
+  ASSERT_EQ(solveSymmetricPositiveDefinite(3, M, b), -1);
   const double A[9] = {4, 2, 0.4, 2, 5, 1, 0.4, 1, 3};
   for (int i = 0; i < 3; ++i) {
     double r = 0;
@@ -122,7 +122,7 @@ TEST(IndependentDynamics, CholeskySolvesASmallSystem) {
   }
   double notPd[4] = {1, 2, 2, 1};
   double rhs[2] = {1, 1};
-  EXPECT_FALSE(solveSymmetricPositiveDefinite(2, notPd, rhs));
+  EXPECT_EQ(solveSymmetricPositiveDefinite(2, notPd, rhs), 1);
 }
 
 }  // namespace

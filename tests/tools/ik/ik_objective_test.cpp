@@ -92,7 +92,8 @@ TEST(IKObjective, IsOpenSimsObjectiveTermByTerm) {
   setCoordinateValuesRaw(*fx.model, s, q);
   double markerSum = 0, totalWeight = 0;
   for (size_t k = 0; k < p.markers.size(); ++k) {
-    const SimTK::Vec3 e = calcMarkerLocationInGround(*fx.model, s, p.markers[k].modelMarker) - obs[k];
+    const SimTK::Vec3 e =
+        calcMarkerLocationInGround(*fx.model, s, p.markers[k].modelMarker) - obs[k];
     markerSum += p.markers[k].weight * e.normSqr();
     totalWeight += p.markers[k].weight;
   }
@@ -108,7 +109,8 @@ TEST(IKObjective, IsOpenSimsObjectiveTermByTerm) {
     const double c = q[m.findCoordinate(locked)];  // locked at 0, no task
     constraintSum += c * c;
   }
-  const double expected = markerSum / (2 * totalWeight) + 0.3 * 0.5 * hip * hip + wc * 0.5 * constraintSum;
+  const double expected =
+      markerSum / (2 * totalWeight) + 0.3 * 0.5 * hip * hip + wc * 0.5 * constraintSum;
   std::vector<double> qq = q;
   EXPECT_NEAR(f.calcObjectiveAtCoordinates(qq.data()), expected, 1e-14 * expected);
   // The residual form is the same number (finite weight: x is q).
@@ -190,7 +192,8 @@ TEST(IKObjective, MissingMarkersDropOutOfTheSumAndTheTotalWeight) {
   double sum = 0, total = 0;
   for (size_t k = 0; k < pm.markers.size(); ++k) {
     if (k == 3) continue;
-    const SimTK::Vec3 e = calcMarkerLocationInGround(*fx.model, s, pm.markers[k].modelMarker) - obs[k];
+    const SimTK::Vec3 e =
+        calcMarkerLocationInGround(*fx.model, s, pm.markers[k].modelMarker) - obs[k];
     sum += pm.markers[k].weight * e.normSqr();
     total += pm.markers[k].weight;
   }

@@ -59,9 +59,9 @@ TEST(IKProblem, TutorialTasksSelectNineMarkersInFileOrder) {
   test::LogCapture log;
   const InverseKinematicsProblem p =
       buildInverseKinematicsProblem(*leg.model, leg.markers, nullptr, s.tasks, 20, "setup.xml");
-  const std::vector<std::string> expected = {
-      "R.Thigh.Upper", "R.Thigh.Front", "R.Thigh.Rear",  "R.Shank.Upper", "R.Shank.Front",
-      "R.Shank.Rear",  "R.Heel",        "R.Midfoot.Lat", "R.Toe.Tip"};
+  const std::vector<std::string> expected = {"R.Thigh.Upper", "R.Thigh.Front", "R.Thigh.Rear",
+                                             "R.Shank.Upper", "R.Shank.Front", "R.Shank.Rear",
+                                             "R.Heel",        "R.Midfoot.Lat", "R.Toe.Tip"};
   EXPECT_EQ(namesOf(p), expected);
   double total = 0;
   for (const IKMarkerGoal& g : p.markers) total += g.weight;
@@ -103,12 +103,13 @@ TEST(IKProblem, UnusableTasksWarnAndAreIgnored) {
        markerTask("Not.A.Marker", 5), markerTask("R.Heel", 1), markerTask("R.Toe.Tip", 1, false),
        coordinateTask("no_such_coordinate", 1, IKCoordinateValueType::DefaultValue)},
       20, "setup.xml");
-  EXPECT_EQ(namesOf(p), (std::vector<std::string>{"R.Thigh.Upper", "R.Thigh.Front",
-                                                  "R.Shank.Upper", "R.Shank.Front"}));
+  EXPECT_EQ(namesOf(p), (std::vector<std::string>{"R.Thigh.Upper", "R.Thigh.Front", "R.Shank.Upper",
+                                                  "R.Shank.Front"}));
   // A weight-0 task keeps its marker in use (reported, not fitted).
   EXPECT_EQ(p.markers[3].weight, 0);
-  EXPECT_TRUE(log.contains("setup.xml: the IKMarkerTask 'Not.A.Marker' names a marker the model "
-                           "does not have; the task is ignored."))
+  EXPECT_TRUE(
+      log.contains("setup.xml: the IKMarkerTask 'Not.A.Marker' names a marker the model "
+                   "does not have; the task is ignored."))
       << log.getText();
   EXPECT_TRUE(log.contains("the IKMarkerTask 'R.Heel' has no column in the marker file"))
       << log.getText();
@@ -122,7 +123,8 @@ TEST(IKProblem, FewMarkersWarnAndNoneFails) {
   {
     test::LogCapture log;
     buildInverseKinematicsProblem(*leg.model, leg.markers, nullptr,
-                                  {markerTask("R.Heel", 1), markerTask("R.Toe.Tip", 1)}, 20, "s.xml");
+                                  {markerTask("R.Heel", 1), markerTask("R.Toe.Tip", 1)}, 20,
+                                  "s.xml");
     EXPECT_TRUE(log.contains("only 2 marker(s) in use")) << log.getText();
   }
   try {

@@ -116,8 +116,7 @@ TEST(IKSettings, ReadsEveryProperty) {
   EXPECT_EQ(s.resolvePath(s.markerFile), "/data/trials/walk.trc");
   EXPECT_EQ(s.getOutputMotionPath(), "/data/Results/walk_ik.mot");
   EXPECT_EQ(s.getMarkerErrorsPath(), "/data/Results/subject01_ik_ik_marker_errors.sto");
-  EXPECT_EQ(s.getMarkerLocationsPath(),
-            "/data/Results/subject01_ik_ik_model_marker_locations.sto");
+  EXPECT_EQ(s.getMarkerLocationsPath(), "/data/Results/subject01_ik_ik_model_marker_locations.sto");
 }
 
 TEST(IKSettings, DefaultsFollowOpenSim) {
@@ -203,9 +202,9 @@ TEST(IKSettings, MalformedSetupsGiveClearErrors) {
                           "name=\"a\"/></objects></IKTaskSet>"))
                 .find("listed twice"),
             std::string::npos);
-  EXPECT_NE(errorOf(setup("<IKTaskSet><objects><IKMarkerTask/></objects></IKTaskSet>"))
-                .find("no name"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf(setup("<IKTaskSet><objects><IKMarkerTask/></objects></IKTaskSet>")).find("no name"),
+      std::string::npos);
   // Another tool's setup, a missing file, broken XML.
   EXPECT_NE(errorOf("<OpenSimDocument><InverseDynamicsTool/></OpenSimDocument>")
                 .find("not an inverse kinematics setup"),

@@ -30,9 +30,9 @@ struct Short {
         test::getSourcePath("data/leg39/leg39_swing_short_IK_Setup.xml"));
   }
   InverseKinematicsSolver makeSolver() const {
-    return InverseKinematicsSolver(
-        *model, readTrc(test::getSourcePath("data/leg39/leg39_swing_short.trc")), Table(),
-        settings);
+    return InverseKinematicsSolver(*model,
+                                   readTrc(test::getSourcePath("data/leg39/leg39_swing_short.trc")),
+                                   Table(), settings);
   }
 };
 

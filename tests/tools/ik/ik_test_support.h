@@ -20,7 +20,8 @@ namespace kinesim::test {
 inline std::string copyReferenceCase(const std::string& caseDir, const std::string& outputName) {
   namespace fs = std::filesystem;
   const std::string out = makeOutputDir(outputName);
-  for (const fs::directory_entry& e : fs::directory_iterator(getSharedPath("reference/" + caseDir))) {
+  for (const fs::directory_entry& e :
+       fs::directory_iterator(getSharedPath("reference/" + caseDir))) {
     if (!e.is_regular_file()) continue;
     const fs::path target = fs::path(out) / e.path().filename();
     fs::copy_file(e.path(), target, fs::copy_options::overwrite_existing);

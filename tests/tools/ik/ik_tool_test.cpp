@@ -17,8 +17,8 @@
 #include "tools/ik/ik_results.h"
 #include "tools/ik/ik_settings.h"
 #include "tools/ik/ik_solver.h"
-#include "tools/ik/ik_tool.h"
 #include "tools/ik/ik_test_support.h"
+#include "tools/ik/ik_tool.h"
 
 namespace kinesim {
 namespace {
@@ -42,8 +42,8 @@ TEST(IKReport, FrameLinesAreOpenSimsForOpenSimsNumbers) {
   const std::regex line(
       R"(\[info\] (Frame (\d+) \(t = ([^)]+)\):\t total squared error = (\S+), marker error: RMS = (\S+), max = (\S+) \((\S+)\)))");
   int matched = 0;
-  for (const std::string& l :
-       linesOf(test::readFile(test::getSharedPath("reference/leg39_ik/opensim_results/console.log")))) {
+  for (const std::string& l : linesOf(
+           test::readFile(test::getSharedPath("reference/leg39_ik/opensim_results/console.log")))) {
     std::smatch m;
     if (!std::regex_match(l, m, line)) continue;
     IKFrame f;
@@ -99,7 +99,9 @@ TEST(IKTool, WritesOpenSimsFilesAndMessages) {
   }
   EXPECT_EQ(messages[1].substr(0, 30), "[info] Frame 0 (t = -0.0333333");
   EXPECT_TRUE(std::regex_match(
-      messages[15], std::regex(R"(\[info\] InverseKinematicsTool completed 14 frames in \d+ (milli|micro)second\(s\)\.)")))
+      messages[15],
+      std::regex(
+          R"(\[info\] InverseKinematicsTool completed 14 frames in \d+ (milli|micro)second\(s\)\.)")))
       << messages[15];
 
   // Files: OpenSim's names, headers byte for byte.
@@ -134,7 +136,8 @@ TEST(IKTool, CommandRunsASetupFile) {
 
 TEST(IKTool, WithoutReportErrorsNoErrorFileNorFrameLines) {
   const std::string dir = test::copyReferenceCase("leg39_ik_short", "ik_tool_quiet");
-  InverseKinematicsSettings s = readInverseKinematicsSettings(dir + "/leg39_swing_short_IK_Setup.xml");
+  InverseKinematicsSettings s =
+      readInverseKinematicsSettings(dir + "/leg39_swing_short_IK_Setup.xml");
   s.reportErrors = false;
   s.resultsDirectory = "results";
   test::LogCapture log;
