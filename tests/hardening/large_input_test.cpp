@@ -119,16 +119,13 @@ TEST(LargeInput, ToolInputsAreRefusedAtOnce) {
 #endif
 
 #if HAVE_KINESIM_TOOL_IK
-// readInverseKinematicsSettings reads the whole file before parsing it
-// (tools/ik/ik_settings.cpp calls readTextFile without a FileExpectation), so
-// this one is slower; the bound only catches a hang. Reported in
-// docs/hardening.md until the IK reader checks the start of its file.
-TEST(LargeInput, IKSetupIsRefused) {
-  const std::string path = makeSparseFile("garbage_ik.xml", 65536, false);
-  const auto [message, seconds] = timeRejection([&] { readInverseKinematicsSettings(path); });
-  EXPECT_NE(message.find("garbage_ik.xml"), std::string::npos) << message;
-  EXPECT_LT(seconds, 60.0);
-  std::printf("garbage_ik.xml binary refused in %7.1f ms: %s\n", seconds * 1000, message.c_str());
+TEST(LargeInput, IKSetupIsRefusedAtOnce) {
+  runCases({
+      {"garbage_ik.xml", false, [](const std::string& p) { readInverseKinematicsSettings(p); },
+       "binary data"},
+      {"garbage_ik.xml", true, [](const std::string& p) { readInverseKinematicsSettings(p); },
+       "must start with <"},
+  });
 }
 #endif
 

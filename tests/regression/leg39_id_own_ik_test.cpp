@@ -3,7 +3,12 @@
 // issue's tolerance (1 % of each column's peak at every row, ends included),
 // for the three ID setups of ../shared/reference/leg39_id/.
 //
-// Our IK runs in memory on ../shared/reference/leg39_ik's setup; its motion
+// Our IK runs in memory on ../shared/reference/leg39_ik's setup, with the
+// solver that reproduces OpenSim's IK output (Simbody's Assembler with the
+// constraints held exactly: tests/regression/leg39_ik_assembler_test.cpp
+// shows OpenSim 4.6's output for this setup is that solution). Kinesim's
+// default fast solver reaches a lower objective in a flat valley of the
+// problem, 3 degrees away in places; ID on it is printed, not compared. Its motion
 // goes through the .sto text format (8 decimals, as kinesim-cmd would write
 // and read it) before ID, so the times carry the same rounding as OpenSim's
 // file and the filter's resampling happens the same way.
@@ -54,8 +59,10 @@ TEST(Leg39IdOnOwnIk, AgreesWithOpenSimsIdOnOpenSimsIk) {
 #if !KINESIM_ID_TEST_HAS_IK
   GTEST_SKIP() << "the IK tool (tools/ik/ik_tool.h) is not built yet";
 #else
-  const InverseKinematicsSettings ik = readInverseKinematicsSettings(
+  InverseKinematicsSettings ik = readInverseKinematicsSettings(
       test::getSharedPath("reference/leg39_ik/leg39_swing_IK_Setup.xml"));
+  ik.solver = IKSolverMethod::SimbodyAssembler;
+  ik.constraintWeight = SimTK::Infinity;
   const InverseKinematicsResults ikResults = run(ik);
   // Through the file format, as the command line passes it on.
   const Table ourMotion = parseStorage(formatStorage(ikResults.coordinates), "our_ik.sto");
@@ -80,10 +87,14 @@ TEST(Leg39IdOnOwnIk, AgreesWithOpenSimsIdOnOpenSimsIk) {
   }
   std::printf("our IK vs OpenSim's IK: largest difference %.3g (deg or m; %s)\n", ikWorst,
               ikWhere.c_str());
-  if (ikWorst > 0.01)
-    GTEST_SKIP() << "our IK solution differs from OpenSim's by " << ikWorst << " (" << ikWhere
-                 << "); ID on it cannot match OpenSim's ID until the IK does (tools/ik). "
-                 << "The ID comparison below runs as soon as the IK agrees within 0.01.";
+  // ID differentiates twice: it can only agree if the motions do.
+  ASSERT_LT(ikWorst, 1e-4) << ikWhere;
+
+  // The default fast solver's motion, for the record.
+  InverseKinematicsSettings fastIk = ik;
+  fastIk.solver = IKSolverMethod::Fast;
+  fastIk.constraintWeight = 20;
+  const Table fastMotion = parseStorage(formatStorage(run(fastIk).coordinates), "our_fast_ik.sto");
 
   OsimReadOptions o;
   o.findMeshes = false;
@@ -104,6 +115,12 @@ TEST(Leg39IdOnOwnIk, AgreesWithOpenSimsIdOnOpenSimsIk) {
     std::printf("ID on our IK, %s: largest difference from OpenSim %.3g of the column peak (%s)\n",
                 setup, worst, where.c_str());
     EXPECT_LT(worst, 0.01) << setup << ": " << where;
+
+    const InverseDynamicsResults fast = run(s, *model, fastMotion);
+    std::string fastWhere;
+    const double fastWorst = worstFraction(fast.generalizedForces, reference, &fastWhere);
+    std::printf("  (ID on our fast IK, %s: %.3g of the column peak at %s)\n", setup, fastWorst,
+                fastWhere.c_str());
   }
 #endif
 }
