@@ -140,6 +140,10 @@ const char* getIKCoordinateValueTypeName(IKCoordinateValueType type) {
   return "default_value";
 }
 
+const char* getIKSolverMethodName(IKSolverMethod method) {
+  return method == IKSolverMethod::SimbodyAssembler ? "simbody_assembler" : "fast";
+}
+
 bool IKTask::operator==(const IKTask& o) const {
   const bool coordinate = type == IKTaskType::Coordinate;
   return type == o.type && name == o.name && apply == o.apply && weight == o.weight &&
@@ -177,8 +181,8 @@ bool InverseKinematicsSettings::operator==(const InverseKinematicsSettings& o) c
   return name == o.name && modelFile == o.modelFile && markerFile == o.markerFile &&
          coordinateFile == o.coordinateFile && outputMotionFile == o.outputMotionFile &&
          resultsDirectory == o.resultsDirectory && constraintWeight == o.constraintWeight &&
-         accuracy == o.accuracy && taskSetName == o.taskSetName && tasks == o.tasks &&
-         timeRange == o.timeRange && reportErrors == o.reportErrors &&
+         accuracy == o.accuracy && solver == o.solver && taskSetName == o.taskSetName &&
+         tasks == o.tasks && timeRange == o.timeRange && reportErrors == o.reportErrors &&
          reportMarkerLocations == o.reportMarkerLocations;
 }
 
@@ -212,6 +216,16 @@ InverseKinematicsSettings parseInverseKinematicsSettings(const std::string& text
   s.accuracy = xml::readDouble(d, tool, "accuracy", s.accuracy);
   if (!(s.accuracy > 0) || !std::isfinite(s.accuracy))
     xml::fail(d, xml::findChild(tool, "accuracy"), "must be a finite number > 0 (e.g. 1e-5).");
+  if (const Element* e = xml::findChild(tool, "solver")) {
+    const std::string text = xml::getText(e);
+    if (text == getIKSolverMethodName(IKSolverMethod::SimbodyAssembler))
+      s.solver = IKSolverMethod::SimbodyAssembler;
+    else if (!text.empty() && text != getIKSolverMethodName(IKSolverMethod::Fast))
+      xml::fail(d, e,
+                "'" + text +
+                    "' is not a solver; use fast (Kinesim's default) or simbody_assembler "
+                    "(Simbody's Assembler, as OpenSim solves).");
+  }
   if (const Element* ts = xml::findChild(tool, "IKTaskSet")) readTaskSet(d, ts, s);
   readTimeRange(d, tool, s);
   s.reportErrors = xml::readBool(d, tool, "report_errors", s.reportErrors);
@@ -263,6 +277,7 @@ std::string formatInverseKinematicsSettings(const InverseKinematicsSettings& s) 
   add(tool, "model_file", s.modelFile);
   add(tool, "constraint_weight", formatValue(s.constraintWeight));
   add(tool, "accuracy", formatValue(s.accuracy));
+  if (s.solver != IKSolverMethod::Fast) add(tool, "solver", getIKSolverMethodName(s.solver));
   tinyxml2::XMLElement* taskSet = add(tool, "IKTaskSet", "");
   if (!s.taskSetName.empty()) taskSet->SetAttribute("name", s.taskSetName.c_str());
   tinyxml2::XMLElement* objects = add(taskSet, "objects", "");

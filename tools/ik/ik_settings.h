@@ -16,6 +16,16 @@ enum class IKTaskType { Marker, Coordinate };
 enum class IKCoordinateValueType { DefaultValue, ManualValue, FromFile };
 const char* getIKCoordinateValueTypeName(IKCoordinateValueType type);  // "default_value", ...
 
+// How each frame is solved (Kinesim's own <solver> setting; OpenSim has no
+// such element and a setup without it uses Fast):
+// - Fast: Kinesim's bounded Gauss-Newton/Newton solver on OpenSim's
+//   objective, to rounding level (InverseKinematicsSolver);
+// - SimbodyAssembler: Simbody's own Assembler set up as OpenSim sets it up,
+//   stopping at `accuracy` as OpenSim does (SimbodyAssemblerIK). Much slower;
+//   for reproducing OpenSim's numbers.
+enum class IKSolverMethod { Fast, SimbodyAssembler };
+const char* getIKSolverMethodName(IKSolverMethod method);  // "fast", "simbody_assembler"
+
 // An IKMarkerTask or IKCoordinateTask.
 struct IKTask {
   IKTaskType type = IKTaskType::Marker;
@@ -45,9 +55,11 @@ struct InverseKinematicsSettings {
   // Infinity: the model's constraints hold exactly; a finite weight w adds
   // w·½‖c‖² to the objective; 0 ignores them.
   double constraintWeight = kInfinity;
-  // OpenSim's Assembler tolerance. Kinesim solves each frame to rounding
-  // level regardless (see InverseKinematicsSolver); kept for the round trip.
+  // OpenSim's Assembler tolerance. The Fast method solves each frame to
+  // rounding level regardless (see InverseKinematicsSolver); the
+  // SimbodyAssembler method uses it as OpenSim does.
   double accuracy = 1e-5;
+  IKSolverMethod solver = IKSolverMethod::Fast;  // <solver>, written only when not Fast
   std::string taskSetName;
   std::vector<IKTask> tasks;  // as listed: marker and coordinate tasks mixed
   std::array<double, 2> timeRange{-kInfinity, kInfinity};
@@ -74,7 +86,8 @@ struct InverseKinematicsSettings {
 // Reads a setup file. Throws kinesim::Error "<file>:<line>: <element> ..." for
 // a malformed file, a setup of another tool, a weight that is negative or not
 // a number, a time_range that is not two numbers in order, an unknown
-// value_type, a duplicated task. An empty <time_range/> is ignored with a
+// value_type, a duplicated task, a <solver> other than fast or
+// simbody_assembler. An empty <time_range/> is ignored with a
 // warning, as OpenSim does. An IKTaskSet with a file="..." attribute takes its
 // tasks from that file (relative to the setup).
 InverseKinematicsSettings readInverseKinematicsSettings(const std::string& path);

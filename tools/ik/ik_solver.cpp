@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/io/xml.h"
 #include "core/log.h"
+#include "tools/ik/ik_assembler.h"
 #include "tools/ik/ik_report.h"
 
 namespace kinesim {
@@ -54,6 +55,8 @@ InverseKinematicsSolver::InverseKinematicsSolver(const Model& model, MarkerData 
                               settings.constraintWeight,
                               settings.setupFile.empty() ? settings.name : settings.setupFile) {
   setTimeRange(settings.timeRange[0], settings.timeRange[1]);
+  setAccuracy(settings.accuracy);
+  setMethod(settings.solver);
 }
 
 InverseKinematicsSolver::~InverseKinematicsSolver() = default;
@@ -120,6 +123,13 @@ void InverseKinematicsSolver::setConstraintWeight(double weight) {
   }
 }
 
+void InverseKinematicsSolver::setAccuracy(double accuracy) {
+  if (!(accuracy > 0) || !std::isfinite(accuracy))
+    throw Error(where_ + ": the accuracy " + xml::formatNumber(accuracy) +
+                " must be a finite number > 0 (e.g. 1e-5).");
+  accuracy_ = accuracy;
+}
+
 void InverseKinematicsSolver::setTimeRange(double start, double end) {
   const std::vector<double>& t = markers_.times;
   if (std::isnan(start) || std::isnan(end) || start > end)
@@ -158,7 +168,16 @@ void InverseKinematicsSolver::setFrame(int row, double prescribedTime) {
   objective_->setFrame(markers_.times[row], prescribedTime, observed_.data());
 }
 
+void InverseKinematicsSolver::warnIfUnobserved(int row) const {
+  if (objective_->getNumObservedMarkers() == 0)
+    log::warn(where_ + ": no marker in use is observed in frame " + std::to_string(row) +
+              " (t = " + xml::formatNumber(markers_.times[row]) +
+              "); only the coordinate tasks and constraints "
+              "set its pose.");
+}
+
 IKSolution InverseKinematicsSolver::solve(const ProgressCallback& progress, bool logFrames) {
+  if (method_ == IKSolverMethod::SimbodyAssembler) return solveWithAssembler(progress, logFrames);
   IKSolution solution;
   for (const IKMarkerGoal& g : problem_->markers) solution.markerNames.push_back(g.name);
   const int nc = model_.getNumCoordinates();
@@ -180,11 +199,7 @@ IKSolution InverseKinematicsSolver::solve(const ProgressCallback& progress, bool
     const double t = markers_.times[row];
     if (t >= 0) prescribedTime = t;
     setFrame(row, prescribedTime);
-    if (objective_->getNumObservedMarkers() == 0)
-      log::warn(where_ + ": no marker in use is observed in frame " + std::to_string(row) +
-                " (t = " + xml::formatNumber(t) +
-                "); only the coordinate tasks and constraints "
-                "set its pose.");
+    warnIfUnobserved(row);
     IKFrame f;
     solveCurrentFrame(row, x, f);
     if (logFrames) log::info(formatIKFrameLine(f, solution.markerNames));
@@ -199,7 +214,6 @@ IKSolution InverseKinematicsSolver::solve(const ProgressCallback& progress, bool
 
 void InverseKinematicsSolver::solveCurrentFrame(int row, std::vector<double>& x, IKFrame& f) {
   const int nc = model_.getNumCoordinates();
-  const int nm = static_cast<int>(problem_->markers.size());
   f.row = row;
   f.time = markers_.times[row];
   f.report = leastSquares_.solve(*objective_, x.data(), objective_->getLowerBounds().data(),
@@ -207,6 +221,59 @@ void InverseKinematicsSolver::solveCurrentFrame(int row, std::vector<double>& x,
   f.objective = f.report.objective;
   f.coordinates.resize(nc);
   objective_->expandVariables(x.data(), f.coordinates.data());
+  finishFrame(row, f);
+}
+
+IKSolution InverseKinematicsSolver::solveWithAssembler(const ProgressCallback& progress,
+                                                       bool logFrames) {
+  IKSolution solution;
+  for (const IKMarkerGoal& g : problem_->markers) solution.markerNames.push_back(g.name);
+  const int nc = model_.getNumCoordinates();
+  // As OpenSim: the Assembler's state takes the first frame's time, the
+  // first frame is assembled from the model's initial pose, then every
+  // frame (the first again) is tracked from the previous solution.
+  SimbodyAssemblerIK assembler(model_, *problem_, accuracy_, markers_.times[firstRow_]);
+  double prescribedTime = markers_.times[firstRow_];
+  const int n = getNumFrames();
+  solution.frames.reserve(n);
+  for (int row = firstRow_; row <= lastRow_; ++row) {
+    const double t = markers_.times[row];
+    if (t >= 0) prescribedTime = t;
+    setFrame(row, prescribedTime);
+    warnIfUnobserved(row);
+    assembler.setGoals(t, observed_.data());
+    const int evaluationsBefore = assembler.getNumGoalEvaluations();
+    try {
+      if (row == firstRow_) assembler.assemble();
+      assembler.track(t);
+    } catch (const Error& e) {
+      throw Error(where_ + ": frame " + std::to_string(row) + " (t = " + xml::formatNumber(t) +
+                  "): " + e.what());
+    }
+    IKFrame f;
+    f.row = row;
+    f.time = t;
+    f.coordinates.resize(nc);
+    assembler.getCoordinates(f.coordinates.data());
+    f.objective = objective_->calcObjectiveAtCoordinates(f.coordinates.data());
+    f.report.objective = f.objective;
+    f.report.evaluations = assembler.getNumGoalEvaluations() - evaluationsBefore;
+    f.report.converged = true;  // the Assembler throws when it fails
+    finishFrame(row, f);
+    if (logFrames) log::info(formatIKFrameLine(f, solution.markerNames));
+    solution.frames.push_back(std::move(f));
+    const int done = row - firstRow_ + 1;
+    reportProgress(progress, static_cast<double>(done) / n,
+                   "frame " + std::to_string(done) + " of " + std::to_string(n),
+                   "InverseKinematicsTool");
+  }
+  return solution;
+}
+
+void InverseKinematicsSolver::finishFrame(int row, IKFrame& f) {
+  const int nm = static_cast<int>(problem_->markers.size());
+  f.row = row;
+  f.time = markers_.times[row];
   f.markerLocations.resize(nm);
   squared_.resize(nm);
   objective_->calcMarkerErrors(f.coordinates.data(), squared_.data(), f.markerLocations.data());

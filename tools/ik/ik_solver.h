@@ -12,7 +12,9 @@
 // Each frame is solved by BoundedLeastSquares on InverseKinematicsObjective
 // to rounding level (steps below 1e-11, or a predicted decrease below 1e-18
 // of the objective), well past OpenSim's accuracy, so its objective is never
-// above OpenSim's for the same frame.
+// above OpenSim's for the same frame. With setMethod(SimbodyAssembler) the
+// frames are solved instead by Simbody's Assembler as OpenSim sets it up
+// (SimbodyAssemblerIK, to `accuracy`), for reproducing OpenSim's answers.
 #pragma once
 
 #include <memory>
@@ -76,6 +78,13 @@ class InverseKinematicsSolver {
   void setTaskApplied(IKTaskType type, const std::string& name, bool apply);
   void setConstraintWeight(double weight);
   double getConstraintWeight() const { return constraintWeight_; }
+  // The method solve() uses (Fast by default), and the SimbodyAssembler
+  // method's accuracy (OpenSim's; default 1e-5). setAccuracy throws
+  // kinesim::Error unless accuracy is a finite number > 0.
+  void setMethod(IKSolverMethod method) { method_ = method; }
+  IKSolverMethod getMethod() const { return method_; }
+  void setAccuracy(double accuracy);
+  double getAccuracy() const { return accuracy_; }
   // OpenSim's rule: start = max(first marker time, range[0]), end = min(last,
   // range[1]), then the nearest rows (ties to the later row). Throws
   // kinesim::Error when the range ends before it starts or misses the data.
@@ -95,8 +104,8 @@ class InverseKinematicsSolver {
   IKSolution solve(const ProgressCallback& progress = {}, bool logFrames = false);
 
   // Solves one marker-file row starting from the pose `start` (model order,
-  // rad or m): for re-solving a single frame, or polishing another solver's
-  // answer. Prescribed coordinates take the row's time (or the first
+  // rad or m) with the Fast method: for re-solving a single frame, or
+  // polishing another solver's answer. Prescribed coordinates take the row's time (or the first
   // frame's, for negative times).
   IKFrame solveFrame(int row, const std::vector<double>& start);
 
@@ -111,6 +120,10 @@ class InverseKinematicsSolver {
   void setFrame(int row, double prescribedTime);
   // Solves the frame set last from x (variables) and fills f.
   void solveCurrentFrame(int row, std::vector<double>& x, IKFrame& f);
+  // Fills f's errors and marker locations from f.coordinates (frame set).
+  void finishFrame(int row, IKFrame& f);
+  IKSolution solveWithAssembler(const ProgressCallback& progress, bool logFrames);
+  void warnIfUnobserved(int row) const;
   double getPrescribedTime(int row) const;
 
   const Model& model_;
@@ -118,6 +131,8 @@ class InverseKinematicsSolver {
   Table coordinates_;
   std::vector<IKTask> tasks_;
   double constraintWeight_;
+  IKSolverMethod method_ = IKSolverMethod::Fast;
+  double accuracy_ = 1e-5;
   std::string where_;
   int firstRow_ = 0;
   int lastRow_ = -1;

@@ -219,6 +219,56 @@ TEST(IKSettings, MalformedSetupsGiveClearErrors) {
             std::string::npos);
 }
 
+TEST(IKSettings, SolverMethodIsReadWrittenAndChecked) {
+  // Absent (every OpenSim setup) or "fast": Kinesim's own solver.
+  EXPECT_EQ(parseInverseKinematicsSettings(setup(""), "s.xml").solver, IKSolverMethod::Fast);
+  EXPECT_EQ(parseInverseKinematicsSettings(setup("<solver>fast</solver>"), "s.xml").solver,
+            IKSolverMethod::Fast);
+  InverseKinematicsSettings s =
+      parseInverseKinematicsSettings(setup("<solver>simbody_assembler</solver>"), "s.xml");
+  EXPECT_EQ(s.solver, IKSolverMethod::SimbodyAssembler);
+  // Written only when it is not the default, so OpenSim setups stay as they were.
+  EXPECT_NE(formatInverseKinematicsSettings(s).find("<solver>simbody_assembler</solver>"),
+            std::string::npos);
+  EXPECT_EQ(parseInverseKinematicsSettings(formatInverseKinematicsSettings(s), "s.xml"), s);
+  s.solver = IKSolverMethod::Fast;
+  EXPECT_EQ(formatInverseKinematicsSettings(s).find("<solver"), std::string::npos);
+  EXPECT_NE(s, parseInverseKinematicsSettings(setup("<solver>simbody_assembler</solver>"), "s"));
+  // Anything else names the line and the choices.
+  const std::string e = errorOf(setup("\n<solver>ipopt</solver>"));
+  EXPECT_NE(e.find("bad_setup.xml:"), std::string::npos) << e;
+  EXPECT_NE(e.find("'ipopt' is not a solver; use fast"), std::string::npos) << e;
+  EXPECT_NE(e.find("simbody_assembler"), std::string::npos) << e;
+}
+
+TEST(IKSettings, WeightsMustBeFiniteNumbers) {
+  // Infinite, overflowing, empty-looking or comma-decimal weights, in marker
+  // and coordinate tasks alike, each name the task element and the value.
+  const std::string inf =
+      errorOf(setup("<IKTaskSet><objects><IKMarkerTask name=\"R.Heel\"><weight>Infinity</weight>"
+                    "</IKMarkerTask></objects></IKTaskSet>"));
+  EXPECT_NE(inf.find("has the weight Inf"), std::string::npos) << inf;
+  EXPECT_NE(inf.find("finite number >= 0"), std::string::npos) << inf;
+  const std::string huge =
+      errorOf(setup("<IKTaskSet><objects><IKCoordinateTask name=\"knee_angle_r\"><weight>1e999"
+                    "</weight></IKCoordinateTask></objects></IKTaskSet>"));
+  EXPECT_NE(huge.find("bad_setup.xml:"), std::string::npos) << huge;
+  EXPECT_NE(huge.find("'1e999' is out of the range of a double"), std::string::npos) << huge;
+  const std::string comma =
+      errorOf(setup("<IKTaskSet><objects><IKMarkerTask name=\"R.Heel\"><weight>0,5</weight>"
+                    "</IKMarkerTask></objects></IKTaskSet>"));
+  EXPECT_NE(comma.find("'0,5' is not a number"), std::string::npos) << comma;
+  const std::string coordinate =
+      errorOf(setup("<IKTaskSet><objects>\n\n<IKCoordinateTask name=\"hip_angle_r\">"
+                    "<weight>-0.5</weight></IKCoordinateTask></objects></IKTaskSet>"));
+  EXPECT_NE(coordinate.find("bad_setup.xml:6"), std::string::npos) << coordinate;
+  EXPECT_NE(coordinate.find("has the weight -0.5"), std::string::npos) << coordinate;
+  // A weight of 0 is allowed: it turns the task off.
+  EXPECT_EQ(errorOf(setup("<IKTaskSet><objects><IKMarkerTask name=\"R.Heel\"><weight>0</weight>"
+                          "</IKMarkerTask></objects></IKTaskSet>")),
+            "");
+}
+
 TEST(IKSettings, ValidationCatchesWhatCodeSets) {
   InverseKinematicsSettings s;
   s.setupFile = "gui.xml";
