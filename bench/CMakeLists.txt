@@ -17,3 +17,15 @@ if(TARGET viewer_bench)
     set_target_properties(viewer_bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
   endif()
 endif()
+
+# The forward bench also times the whole `kinesim-cmd run-tool` command.
+if(TARGET forward_bench)
+  add_dependencies(forward_bench kinesim-cmd)
+  target_compile_definitions(forward_bench PRIVATE KINESIM_CMD_PATH="$<TARGET_FILE:kinesim-cmd>")
+endif()
+
+# The IK bench spawns the real kinesim-cmd for the whole-command time.
+if(TARGET ik_bench AND TARGET kinesim-cmd)
+  add_dependencies(ik_bench kinesim-cmd)
+  target_compile_definitions(ik_bench PRIVATE KINESIM_CMD_PATH="$<TARGET_FILE:kinesim-cmd>")
+endif()
