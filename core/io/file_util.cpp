@@ -112,6 +112,15 @@ std::string readTextFile(const std::string& path, const FileExpectation& expect)
   return readAll(path, in, size);
 }
 
+void checkNoZeroByte(std::string_view text, const std::string& path, const std::string& kind) {
+  const size_t zero = text.find('\0');
+  if (zero == std::string_view::npos) return;
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + zero, '\n'));
+  throwError(path, line,
+             "holds binary data (a zero byte at offset " + std::to_string(zero) +
+                 "), not the text of " + kind + "; the file is damaged or not the right file.");
+}
+
 void writeFileAtomically(const std::string& path, const std::string& content) {
   static std::atomic<unsigned> counter{0};
   const fs::path target(path);

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 namespace kinesim {
 
@@ -35,6 +36,13 @@ std::string readTextFile(const std::string& path, const FileExpectation& expect)
 // Writes `content` to a temporary file next to `path`, then renames it into
 // place: a failure never leaves a partial file or damages an existing one.
 void writeFileAtomically(const std::string& path, const std::string& content);
+
+// Throws kinesim::Error "<path>:<line>: ..." if `text` holds a zero byte
+// anywhere. readTextFile only sniffs the start of a file; a parser given text
+// directly (or a file damaged further on) must not carry the byte into names
+// that a writer would then put into a file no reader accepts. `kind` is what
+// the text should be ("a .trc marker file").
+void checkNoZeroByte(std::string_view text, const std::string& path, const std::string& kind);
 
 // Resolves `relative` against the folder of `baseFile` (absolute paths are
 // returned unchanged; empty stays empty).

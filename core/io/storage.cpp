@@ -541,6 +541,7 @@ Table parseStorage(const std::string& text, const std::string& pathForMessages) 
     throwError(pathForMessages, 0,
                "the file is empty; expected a .sto/.mot storage file (name, header, endheader, "
                "labels, rows).");
+  checkNoZeroByte(view, pathForMessages, "a .sto/.mot storage file");
   return StorageParser(view, pathForMessages).parse();
 }
 

@@ -449,6 +449,7 @@ MarkerData parseTrc(const std::string& text, const std::string& pathForMessages)
   if (isBlank(view))
     throwError(pathForMessages, 0,
                "the file is empty; expected a .trc marker file starting with a PathFileType line.");
+  checkNoZeroByte(view, pathForMessages, "a .trc marker file");
   return TrcParser(view, pathForMessages).parse();
 }
 

@@ -309,6 +309,16 @@ TEST(TrcErrorTest, EmptyFile) {
                   "/nonexistent/dir/x.trc");
 }
 
+// Found by fuzzing (fuzz/regressions/trc/): a zero byte inside a marker name
+// was kept, and writeTrc then wrote a file readTrc refuses.
+TEST(TrcErrorTest, ZeroByteIsRefusedWithItsLine) {
+  std::string text = makeHeader();
+  text[text.find("M1") + 1] = '\0';
+  const std::string msg = getParseError(text, "zero.trc");
+  EXPECT_CONTAINS(msg, "zero.trc:4:");
+  EXPECT_CONTAINS(msg, "zero byte");
+}
+
 TEST(TrcErrorTest, FirstLineIsNotPathFileType) {
   const std::string msg = getParseError("Hello\tworld\n", "bad.trc");
   EXPECT_CONTAINS(msg, "bad.trc:1:");
