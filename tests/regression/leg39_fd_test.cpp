@@ -13,9 +13,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "core/io/storage.h"
 #include "support/test_paths.h"
+#include "tools/forward/forward_command.h"
 #include "tools/forward/forward_dynamics.h"
 #include "tools/forward/forward_settings.h"
 #include "tools/forward/trajectory_compare.h"
@@ -39,14 +41,22 @@ const std::vector<std::string> kPelvis = {"/jointset/ground_pelvis/pelvis_tx/val
                                           "/jointset/ground_pelvis/pelvis_ty/value",
                                           "/jointset/ground_pelvis/pelvis_tz/value"};
 
-ForwardResults runReferenceCase(const Case& c) {
-  const ForwardSettings s =
+ForwardResults runReferenceCase(const Case& c, ForwardFormulation formulation) {
+  ForwardSettings s =
       readForwardSettings(test::getSharedPath("reference/" + c.folder + "/" + c.setup));
-  return run(s);
+  // The setups carry no integrator settings: OpenSim's defaults are read.
+  EXPECT_EQ(s.integrator, ForwardIntegratorMethod::RungeKuttaMerson);
+  EXPECT_EQ(s.integratorErrorTolerance, 1e-5);
+  EXPECT_EQ(s.formulation, ForwardFormulation::Independent);  // the tool's default
+  s.formulation = formulation;
+  const ForwardResults r = run(s);
+  EXPECT_EQ(r.formulation, formulation);
+  return r;
 }
 
-void checkAgainstOpenSim(const Case& c) {
-  const ForwardResults ours = runReferenceCase(c);
+void checkAgainstOpenSim(const Case& c,
+                         ForwardFormulation formulation = ForwardFormulation::Independent) {
+  const ForwardResults ours = runReferenceCase(c, formulation);
   const Table reference = readStorage(
       test::getSharedPath("reference/" + c.folder + "/opensim_results/" + c.statesFile));
   ASSERT_EQ(ours.states.getLabels(), reference.getLabels());
@@ -54,11 +64,11 @@ void checkAgainstOpenSim(const Case& c) {
   EXPECT_DOUBLE_EQ(ours.states.getTimes().front(), reference.getTimes().front());
   EXPECT_DOUBLE_EQ(ours.states.getTimes().back(), reference.getTimes().back());
   std::printf(
-      "%s: %d rows (OpenSim %d), %ld steps taken / %ld attempted, %ld derivative "
-      "evaluations, %.1f ms\n",
-      c.setup.c_str(), ours.states.getNumRows(), reference.getNumRows(), ours.statistics.stepsTaken,
-      ours.statistics.stepsAttempted, ours.statistics.derivativeEvaluations,
-      ours.integrationSeconds * 1e3);
+      "%s (%s formulation): %d rows (OpenSim %d), %ld steps taken / %ld attempted, %ld "
+      "derivative evaluations, %.1f ms\n",
+      c.setup.c_str(), getForwardFormulationName(formulation), ours.states.getNumRows(),
+      reference.getNumRows(), ours.statistics.stepsTaken, ours.statistics.stepsAttempted,
+      ours.statistics.derivativeEvaluations, ours.integrationSeconds * 1e3);
   for (const std::string& label : kAngles) {
     const test::ColumnDifference d = test::compareColumn(ours.states, reference, label, kDeg);
     std::printf("  %-40s max |ours - OpenSim| = %.5f deg at t = %.4f; end %.4f vs %.4f deg\n",
@@ -90,6 +100,41 @@ TEST(Leg39ForwardDynamics, LockedPelvisPsoasMatchesOpenSim) {
 TEST(Leg39ForwardDynamics, LockedPelvisThreeMusclesMatchesOpenSim) {
   checkAgainstOpenSim({"leg39_fd_locked_three", "leg39_FD_locked_three_Setup.xml",
                        "leg39_FD_locked_three_states.sto"});
+}
+
+// OpenSim's own formulation (every coordinate, Simbody's constraint
+// projection) matches too.
+TEST(Leg39ForwardDynamics, LockedPelvisPsoasInTheFullFormulationMatchesOpenSim) {
+  checkAgainstOpenSim({"leg39_fd_locked_psoas", "leg39_FD_locked_psoas_Setup.xml",
+                       "leg39_FD_locked_psoas_states.sto"},
+                      ForwardFormulation::Full);
+}
+
+// The whole command as `kinesim-cmd run-tool` runs it (runForwardFromSetup:
+// read, run, write) on a copy of the three-muscle case: the file it writes
+// matches OpenSim's within the same tolerance.
+TEST(Leg39ForwardDynamics, TheWholeCommandWritesStatesMatchingOpenSim) {
+  namespace fs = std::filesystem;
+  const std::string folder = "leg39_fd_locked_three";
+  const std::string dir = test::makeOutputDir("leg39_fd_command_three");
+  for (const char* f : {"leg39_FD_locked_three_Setup.xml", "leg39_locked_pelvis.osim",
+                        "leg39_controls_three.xml", "leg39_initial_states.sto"})
+    fs::copy_file(test::getSharedPath("reference/" + folder + "/" + f), dir + "/" + f);
+  ASSERT_EQ(runForwardFromSetup(dir + "/leg39_FD_locked_three_Setup.xml"), 0);
+  const std::string reference = test::getSharedPath("reference/" + folder + "/opensim_results/");
+  for (const std::string& file : {std::string("leg39_FD_locked_three_states.sto"),
+                                  std::string("leg39_FD_locked_three_states_degrees.mot")}) {
+    const Table ours = readStorage(dir + "/" + file);
+    const Table theirs = readStorage(reference + file);
+    ASSERT_EQ(ours.getLabels(), theirs.getLabels()) << file;
+    const double scale = file.find("degrees") != std::string::npos ? 1.0 : kDeg;
+    for (const std::string& label : kAngles) {
+      const test::ColumnDifference d = test::compareColumn(ours, theirs, label, scale);
+      std::printf("  %s %-40s max |ours - OpenSim| = %.5f deg\n", file.c_str(), label.c_str(),
+                  d.worst);
+      EXPECT_LT(d.worst, 0.5) << file << " " << label;
+    }
+  }
 }
 
 TEST(Leg39ForwardDynamics, FreePelvisZeroExcitationMatchesOpenSim) {

@@ -19,7 +19,8 @@ const std::string kExcitationSuffix = ".excitation";
 
 // OpenSim's Interpolate: the straight line through (t1, v1) and (t2, v2)
 // evaluated at t, computed in the same order so results are bit-identical.
-// Equal node times divide by zero, as in OpenSim.
+// Equal node times would divide by zero, as in OpenSim: calcLinearValue
+// never passes them.
 double interpolate(double t1, double v1, double t2, double v2, double t) {
   const double slope = (v2 - v1) / (t2 - t1);
   return v1 + slope * (t - t1);
@@ -49,13 +50,19 @@ double calcLinearValue(const Control& c, double t) {
   const int size = static_cast<int>(n.size());
   if (size == 0) return std::numeric_limits<double>::quiet_NaN();
   const bool extrapolate = !c.useSteps && c.extrapolate;
-  const int i = searchNodes(n, t);
+  int i = searchNodes(n, t);
+  // Two nodes at one time are a jump (OpenSim divides by zero there and
+  // gives NaN): the value before it comes from the segment ending at the
+  // first of them, from that time on from the segment starting at the last;
+  // a vertical end segment is not extrapolated (its end value is held).
   if (i < 0) {
-    if (!extrapolate || size == 1) return n[0].value;
+    if (!extrapolate || size == 1 || n[1].t == n[0].t) return n[0].value;
     return interpolate(n[0].t, n[0].value, n[1].t, n[1].value, t);
   }
+  if (!c.useSteps)
+    while (i < size - 1 && n[i + 1].t == n[i].t) ++i;
   if (i >= size - 1) {
-    if (!extrapolate || size == 1) return n[size - 1].value;
+    if (!extrapolate || size == 1 || n[size - 2].t == n[size - 1].t) return n[size - 1].value;
     return interpolate(n[size - 2].t, n[size - 2].value, n[size - 1].t, n[size - 1].value, t);
   }
   if (!c.useSteps) return interpolate(n[i].t, n[i].value, n[i + 1].t, n[i + 1].value, t);
@@ -84,6 +91,13 @@ std::vector<ControlLinearNode> readNodes(const xml::Document& d, const tinyxml2:
                 "of ControlLinear '" + controlName + "' is at t = " + xml::formatNumber(node.t) +
                     ", before the node preceding it (t = " + xml::formatNumber(nodes.back().t) +
                     "); node times must not decrease.");
+    if (!nodes.empty() && node.t == nodes.back().t)
+      log::warn(xml::describe(d, e) + " of ControlLinear '" + controlName +
+                "' is at t = " + xml::formatNumber(node.t) +
+                ", the time of the node before it: the control jumps from " +
+                xml::formatNumber(nodes.back().value) + " to " + xml::formatNumber(node.value) +
+                " there (the later value from that time on; OpenSim's value at that instant "
+                "is not a number). Give the nodes distinct times if that is not meant.");
     nodes.push_back(node);
   }
   return nodes;

@@ -2,7 +2,10 @@
 // curves (nodes of t and value, linear or piecewise constant, extrapolated or
 // held) and ControlConstant values, read from and written to OpenSim's XML,
 // or made from the columns of a .sto file. Values follow OpenSim's
-// ControlLinear rules exactly (section 5.2); nothing is clamped.
+// ControlLinear rules exactly (section 5.2); nothing is clamped. One
+// exception: two linear nodes at one time are a jump (the later value from
+// that time on; an end segment of two such nodes is held, not
+// extrapolated), where OpenSim divides by zero; reading warns about them.
 #pragma once
 
 #include <string>

@@ -3,10 +3,14 @@
 // act on the bodies.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
+
 #include "core/kinematics/kinematics.h"
 #include "core/model/model.h"
 #include "core/model/osim_reader.h"
 #include "core/muscles/geometry_path.h"
+#include "core/muscles/thelen2003_curves.h"
 #include "support/test_paths.h"
 
 namespace kinesim {
@@ -76,6 +80,40 @@ TEST(MuscleSystem, IsometricMuscleReachesThePredictedForce) {
       (dyn.activeForceLengthMultiplier + dyn.passiveForceMultiplier) * dyn.cosPennationAngle * 1000;
   EXPECT_NEAR(dyn.tendonForce, predicted, 1e-3);
   EXPECT_GT(dyn.tendonForce, 300);
+  // The same force predicted from the curves alone, independently of the
+  // muscle model's code path: bisection on the fiber length l for
+  // f_SE(l_T / l_Ts - 1) = (f_AL(l / l_o) + f_PE(l / l_o)) cos(phi), with
+  // the constant-thickness pennation sin(phi) = l_o sin(phi_o) / l and the
+  // tendon l_T = L - l cos(phi), L = 0.3 m (the block's x).
+  const MuscleDescription& md = model->getDescription().muscles[0];
+  const ThelenParameters& tp = md.thelen;
+  const ThelenTendonCurve tendon = makeThelenTendonCurve(tp.fmaxTendonStrain);
+  const double L = 0.3, lo = md.optimalFiberLength, h = lo * std::sin(md.pennationAngleAtOptimal);
+  auto cosPhi = [&](double l) { return std::sqrt(1 - (h / l) * (h / l)); };
+  auto residual = [&](double l) {
+    const double tendonForce =
+        calcThelenTendonForce((L - l * cosPhi(l)) / md.tendonSlackLength - 1, tendon);
+    const double fiberForce =
+        calcThelenActiveForceLength(l / lo, tp.kShapeActive) +
+        calcThelenPassiveForceLength(l / lo, tp.fmaxMuscleStrain, tp.kShapePassive);
+    return tendonForce - fiberForce * cosPhi(l);
+  };
+  const double slack = L - md.tendonSlackLength;
+  double shortest = h * 1.0001, longest = std::sqrt(slack * slack + h * h);  // slack tendon
+  ASSERT_GT(residual(shortest), 0);
+  ASSERT_LT(residual(longest), 0);
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (shortest + longest);
+    (residual(mid) > 0 ? shortest : longest) = mid;
+  }
+  const double l = 0.5 * (shortest + longest);
+  const double fromCurves =
+      calcThelenTendonForce((L - l * cosPhi(l)) / md.tendonSlackLength - 1, tendon) *
+      md.maxIsometricForce;
+  std::printf("Slider isometric force: integrated %.6f N, predicted by the curves %.6f N\n",
+              dyn.tendonForce, fromCurves);
+  EXPECT_NEAR(dyn.tendonForce, fromCurves, 1e-3);  // 1e-6 of F_max: accuracy 1e-8 over 1 s
+  EXPECT_NEAR(model->getFiberLength(end, 0), l, 1e-7);
   // The slider stayed locked.
   EXPECT_NEAR(getCoordinateValue(*model, end, 0), 0.3, 1e-9);
 }

@@ -62,6 +62,37 @@ TEST(ControlLinear, OneNodeIsConstantAndNoNodeIsNaN) {
   EXPECT_TRUE(std::isnan(makeLinear({}, false, true).calcValue(0.0)));
 }
 
+// Two nodes at one time (OpenSim divides by zero there): a jump, finite
+// everywhere; steps keep OpenSim's values.
+TEST(ControlLinear, TwoNodesAtOneTimeAreAJump) {
+  const Control c = makeLinear({{0.0, 0.1}, {0.5, 0.2}, {0.5, 0.6}, {1.0, 0.3}}, false, true);
+  EXPECT_DOUBLE_EQ(c.calcValue(0.25), 0.15);
+  EXPECT_DOUBLE_EQ(c.calcValue(0.5), 0.6);  // from the jump on, the later segment
+  EXPECT_DOUBLE_EQ(c.calcValue(0.75), 0.45);
+  EXPECT_NEAR(c.calcValue(1.5), 0.0, 1e-15);  // extrapolation as usual
+  // Vertical end segments are held instead of extrapolated.
+  const Control ends = makeLinear({{0.0, 0.1}, {0.0, 0.4}, {1.0, 0.2}, {1.0, 0.7}}, false, true);
+  EXPECT_DOUBLE_EQ(ends.calcValue(-1.0), 0.1);
+  EXPECT_DOUBLE_EQ(ends.calcValue(0.0), 0.4);
+  EXPECT_DOUBLE_EQ(ends.calcValue(0.5), 0.3);
+  EXPECT_DOUBLE_EQ(ends.calcValue(1.0), 0.7);
+  EXPECT_DOUBLE_EQ(ends.calcValue(2.0), 0.7);
+  const Control steps = makeLinear({{0.0, 0.1}, {0.5, 0.2}, {0.5, 0.6}, {1.0, 0.3}}, true, true);
+  EXPECT_DOUBLE_EQ(steps.calcValue(0.25), 0.2);
+  EXPECT_DOUBLE_EQ(steps.calcValue(0.75), 0.3);
+  EXPECT_TRUE(std::isfinite(steps.calcValue(0.5)));
+}
+
+TEST(ControlSetXml, WarnsAboutTwoNodesAtOneTime) {
+  test::LogCapture log;
+  const ControlSet set =
+      readControlSet(test::getSourcePath("tests/bad_inputs/controls_duplicate_times.xml"));
+  EXPECT_TRUE(log.contains("the control jumps from 0.2 to 0.6")) << log.getText();
+  EXPECT_TRUE(log.contains("controls_duplicate_times.xml:")) << log.getText();
+  ASSERT_EQ(set.controls.size(), 1u);
+  EXPECT_DOUBLE_EQ(set.controls[0].calcValue(0.5), 0.6);
+}
+
 TEST(ControlConstant, GivesItsValueAtAnyTime) {
   Control c;
   c.type = ControlType::Constant;
