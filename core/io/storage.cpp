@@ -293,7 +293,10 @@ class StorageParser {
       if (eq != std::string_view::npos) {
         const std::string_view k = trim(line.substr(0, eq));
         const std::string_view v = trim(line.substr(eq + 1));
-        if (!k.empty() && k.find_first_of(" \t") == std::string_view::npos) {
+        // The first line is the table's name even when it holds an '='
+        // (the writer puts any name there), unless it is a header key.
+        const bool isName = wasFirst && !haveName_ && !isKnownHeaderKey(k);
+        if (!isName && !k.empty() && k.find_first_of(" \t") == std::string_view::npos) {
           handleKey(k, v);
           continue;
         }

@@ -166,6 +166,17 @@ int findPrecision(const std::string& text) {
   return static_cast<int>(tab - point - 1);
 }
 
+// Found by fuzzing (fuzz/regressions/storage/): a SIMM "name" holding an
+// '=' was written as the first line and read back as a header key.
+TEST(StorageWriteTest, NameWithAnEqualsSignRoundTrips) {
+  const Table t = parseStorage(
+      "name grfDataType=double\ndatacolumns 2\ndatarows 1\nendheader\ntime\tx\n0\t1\n", "eq.mot");
+  EXPECT_EQ(t.getName(), "grfDataType=double");
+  const Table back = parseStorage(formatStorage(t), "back.sto");
+  EXPECT_EQ(back.getName(), t.getName());
+  EXPECT_EQ(back.getLabels(), t.getLabels());
+}
+
 TEST(StorageWriteTest, MarkerErrorsFileIsWrittenBackIdentically) {
   const std::string path = test::getSharedPath(kIkErrors);
   const std::string original = test::readFile(path);
