@@ -98,6 +98,17 @@ ForwardResults run(const ForwardSettings& settings, Model& model, const Progress
   checkSupportedSettings(settings);
   checkModelForForwardDynamics(model);
   ActuatorControls controls(model, loadControls(settings));
+  // The model's control function points at this run's controls: install it
+  // before anything computes forces (the initial-state projection does), and
+  // clear it however the run ends, so that a later run on the same model
+  // never reads these controls after they are gone.
+  struct ControlFunctionGuard {
+    Model& model;
+    ~ControlFunctionGuard() { model.setControlFunction({}); }
+  } controlGuard{model};
+  const ActuatorControls* controlsInUse = &controls;
+  model.setControlFunction(
+      [controlsInUse](int actuator, double t) { return controlsInUse->calcControl(actuator, t); });
   const StateLayout layout(model);
 
   Table statesFile;

@@ -40,7 +40,8 @@ struct ForwardRunOptions {
 ForwardResults run(const ForwardSettings& settings, const ProgressCallback& progress = {});
 
 // The same with the model already in memory (the GUI, benchmarks); its
-// control function is replaced for the run. model_file is not read.
+// control function is set for the run and cleared when it ends. model_file
+// is not read.
 ForwardResults run(const ForwardSettings& settings, Model& model,
                    const ProgressCallback& progress = {}, const ForwardRunOptions& options = {});
 

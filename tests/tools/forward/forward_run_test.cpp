@@ -267,3 +267,31 @@ TEST(ForwardRun, WritesOpenSimsLayout) {
 
 }  // namespace
 }  // namespace kinesim
+
+namespace kinesim {
+namespace {
+
+// A run leaves no trace in the model: its control function is cleared when
+// the run ends, so a second run on the same model (the excitation editor
+// re-simulates on every edit) gives the same numbers as the first and never
+// sees the first run's controls after they are gone.
+TEST(ForwardRun, RunsOnOneModelAreIndependent) {
+  ForwardSettings s = prepareRun("same_model");
+  s.finalTime = 0.1;
+  OsimReadOptions o;
+  o.findMeshes = false;
+  o.logWarnings = false;
+  const std::unique_ptr<Model> model = loadModel(s.resolvePath(s.modelFile), o);
+  const ForwardResults first = run(s, *model, {});
+  const int psoas = model->findActuator("psoas_r");
+  ASSERT_GE(psoas, 0);
+  EXPECT_EQ(model->getControl(psoas, 0.05), 0.0) << "the run's controls were left installed";
+  const ForwardResults second = run(s, *model, {});
+  ASSERT_EQ(second.states.getNumRows(), first.states.getNumRows());
+  for (int r = 0; r < first.states.getNumRows(); ++r)
+    for (int c = 0; c < first.states.getNumColumns(); ++c)
+      ASSERT_EQ(second.states.getValue(r, c), first.states.getValue(r, c)) << r << " " << c;
+}
+
+}  // namespace
+}  // namespace kinesim
