@@ -80,8 +80,8 @@ void checkObjVertex(const std::string& path, int lineNo, const std::string& rest
     const double value = std::strtod(token.c_str(), nullptr);
     if (!std::isfinite(value))
       throwError(path, lineNo,
-                 "vertex has a non-finite coordinate '" + token +
-                     "'; every vertex needs three finite numbers.");
+                 "vertex has a non-finite coordinate " + quoteForMessage(token) +
+                     "; every vertex needs three finite numbers.");
   }
 }
 
@@ -138,8 +138,8 @@ void checkObjFaces(const std::string& path, const std::string& text) {
       }
       if (!ok) {
         throwError(path, startLine,
-                   "face entry '" + std::string(token) +
-                       "' is not a vertex index (expected v, v/t, v//n or v/t/n).");
+                   "face entry " + quoteForMessage(token) +
+                       " is not a vertex index (expected v, v/t, v//n or v/t/n).");
       }
       ++entries;
     }

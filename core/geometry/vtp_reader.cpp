@@ -334,7 +334,7 @@ std::vector<double> VtpReader::readReals(const ArrayRef& a, int64_t count,
     const char* text = a.element->GetText();
     out = parseAsciiValues<double>(text ? text : "", [&](std::string_view word, size_t i) {
       fail(a.element,
-           "value " + std::to_string(i + 1) + " '" + std::string(word) + "' is not a number.");
+           "value " + std::to_string(i + 1) + " " + quoteForMessage(word) + " is not a number.");
     });
   } else {
     const std::string bytes = getBytes(a);
@@ -364,8 +364,8 @@ std::vector<int64_t> VtpReader::readIndices(const ArrayRef& a, int64_t count,
   if (a.format == Format::Ascii) {
     const char* text = a.element->GetText();
     out = parseAsciiValues<int64_t>(text ? text : "", [&](std::string_view word, size_t i) {
-      fail(a.element, "value " + std::to_string(i + 1) + " '" + std::string(word) +
-                          "' is not a whole number.");
+      fail(a.element, "value " + std::to_string(i + 1) + " " + quoteForMessage(word) +
+                          " is not a whole number.");
     });
   } else {
     const std::string bytes = getBytes(a);

@@ -86,16 +86,7 @@ std::vector<std::string_view> getNonEmptyFields(std::string_view line) {
 
 // A field quoted for a message: clipped, with unprintable bytes replaced, so
 // garbage input cannot flood or corrupt the message.
-std::string quote(std::string_view s) {
-  constexpr size_t kMax = 40;
-  std::string out = "'";
-  for (size_t i = 0; i < s.size() && i < kMax; ++i) {
-    const unsigned char c = static_cast<unsigned char>(s[i]);
-    out += (c >= 0x20 && c != 0x7f) ? static_cast<char>(c) : '?';
-  }
-  if (s.size() > kMax) out += "...";
-  return out + "'";
-}
+std::string quote(std::string_view s) { return quoteForMessage(s); }
 
 // For a number from_chars found out of range: true if it is too large (as
 // opposed to too small), judged by its decimal exponent.
@@ -235,7 +226,9 @@ class TrcParser {
     if (first != "PathFileType")
       fail("the first line must start with PathFileType (found " + quote(first) +
            "); is this a .trc marker file?");
-    out.headerLine = std::string(line);
+    // Kept from PathFileType on: leading blanks (form feeds included) would
+    // make a written copy fail readTrc's check of the first bytes.
+    out.headerLine = std::string(line.substr(line.find("PathFileType")));
 
     line = nextHeaderLine("the header keys (DataRate CameraRate ...)");
     const auto keys = getNonEmptyFields(line);

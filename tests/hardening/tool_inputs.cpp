@@ -76,7 +76,7 @@ void writeLeg39IKSetup(const std::string& setupPath, const std::string& markerFi
     if (at == std::string::npos) throw std::runtime_error("setup template lacks " + from);
     text.replace(at, from.size(), to);
   };
-  replace("<model_file>leg39.osim</model_file>",
+  replace("<model_file>../../models/leg39/leg39.osim</model_file>",
           "<model_file>" + getSourcePath("models/leg39/leg39.osim") + "</model_file>");
   replace("<marker_file>leg39_swing.trc</marker_file>",
           "<marker_file>" + markerFile + "</marker_file>");
