@@ -87,6 +87,11 @@ if(TARGET kinesim_app)
     GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/gui/*_test.cpp"
     LIBS kinesim_app Qt6::Test
     ENVIRONMENT QT_QPA_PLATFORM=offscreen)
+  if(TARGET gui_tests AND TARGET kinesim-cmd)
+    # The tutorial tests compare the dialogs' answers with kinesim-cmd's.
+    add_dependencies(gui_tests kinesim-cmd)
+    target_compile_definitions(gui_tests PRIVATE KINESIM_CMD_PATH="$<TARGET_FILE:kinesim-cmd>")
+  endif()
   file(GLOB KINESIM_RENDER_TEST_SOURCES CONFIGURE_DEPENDS
     "${CMAKE_CURRENT_SOURCE_DIR}/gui_render/*_test.cpp")
   if(KINESIM_RENDER_TEST_SOURCES)

@@ -49,6 +49,10 @@ void createEditMenu(QMenuBar* bar, MainActions& a) {
   a.resetPose = addAction(m, QObject::tr("&Reset Pose to Default"), "ResetPose",
                           QKeySequence(Qt::CTRL | Qt::Key_R));
   m->addSeparator();
+  // Where OpenSim's GUI has it; it works on a forward setup and a ControlSet
+  // file, so it needs no open model.
+  a.excitationEditor = addAction(m, QObject::tr("E&xcitation Editor..."), "ExcitationEditor");
+  m->addSeparator();
   a.copyMessages = addAction(m, QObject::tr("&Copy Messages"), "CopyMessages");
   a.clearMessages = addAction(m, QObject::tr("C&lear Messages"), "ClearMessages");
 }
@@ -78,10 +82,10 @@ void createToolsMenu(QMenuBar* bar, MainActions& a) {
   a.forwardDynamics = addAction(m, QObject::tr("&Forward Dynamics..."), "ForwardDynamics");
   m->addSeparator();
   a.plot = addAction(m, QObject::tr("&Plot..."), "Plot");
-  for (QAction* t : {a.inverseKinematics, a.inverseDynamics, a.forwardDynamics, a.plot}) {
+  // The tools and the plotter (muscle quantities, the tools' results) need a
+  // model: the window enables them when one is open.
+  for (QAction* t : {a.inverseKinematics, a.inverseDynamics, a.forwardDynamics, a.plot})
     t->setEnabled(false);
-    t->setStatusTip(QObject::tr("Arrives with the tool dialogs."));
-  }
 }
 
 }  // namespace

@@ -21,6 +21,7 @@ struct MainActions {
   QAction* quit = nullptr;
   // Edit
   QAction* resetPose = nullptr;
+  QAction* excitationEditor = nullptr;  // opens the ExcitationEditor (always enabled)
   QAction* copyMessages = nullptr;
   QAction* clearMessages = nullptr;
   // View
@@ -32,7 +33,7 @@ struct MainActions {
   QAction* showMuscles = nullptr;
   QAction* showBodyFrames = nullptr;
   QAction* showFloor = nullptr;
-  // Tools: the dialogs come with the next issue; until then disabled.
+  // Tools: enabled while a model is open.
   QAction* inverseKinematics = nullptr;
   QAction* inverseDynamics = nullptr;
   QAction* forwardDynamics = nullptr;

@@ -9,16 +9,23 @@
 #include <QMimeData>
 #include <QStatusBar>
 
+#include "app/dialogs/fd_dialog.h"
+#include "app/dialogs/id_dialog.h"
+#include "app/dialogs/ik_dialog.h"
 #include "app/document/model_document.h"
+#include "app/excitation/excitation_editor.h"
 #include "app/panels/coordinates_panel.h"
 #include "app/panels/messages_panel.h"
 #include "app/panels/motion_player.h"
 #include "app/panels/motion_toolbar.h"
 #include "app/panels/navigator_panel.h"
+#include "app/plotter/plotter_window.h"
 #include "app/shell/file_controller.h"
 #include "app/shell/file_kinds.h"
 #include "app/shell/settings.h"
 #include "app/viewer/model_view.h"
+#include "core/log.h"
+#include "tools/ik/ik_results.h"
 
 namespace kinesim {
 
@@ -85,6 +92,12 @@ MainWindow::MainWindow(const QString& settingsPath, QWidget* parent)
 MainWindow::~MainWindow() {
   // The view, the panels, the toolbar and the player refer to the document,
   // a member destroyed before QWidget deletes its children: delete them now.
+  // The dialogs first: they stop their running tools.
+  delete ikDialog_;
+  delete idDialog_;
+  delete fdDialog_;
+  delete excitationEditor_;  // cancels and waits for its simulation
+  delete plotter_;           // holds the document for its muscle sweeps
   delete player_;
   delete motionToolbar_;
   for (QDockWidget* d : findChildren<QDockWidget*>(QString(), Qt::FindDirectChildrenOnly)) delete d;
@@ -132,6 +145,13 @@ void MainWindow::connectActions() {
   connect(a.showMuscles, &QAction::toggled, view_, &ModelView::setShowMuscles);
   connect(a.showBodyFrames, &QAction::toggled, view_, &ModelView::setShowBodyFrames);
   connect(a.showFloor, &QAction::toggled, view_, &ModelView::setShowFloor);
+
+  connect(a.inverseKinematics, &QAction::triggered, this,
+          [this] { openInverseKinematicsDialog(); });
+  connect(a.inverseDynamics, &QAction::triggered, this, [this] { openInverseDynamicsDialog(); });
+  connect(a.forwardDynamics, &QAction::triggered, this, [this] { openForwardDynamicsDialog(); });
+  connect(a.plot, &QAction::triggered, this, [this] { openPlotter(); });
+  connect(a.excitationEditor, &QAction::triggered, this, [this] { openExcitationEditor(); });
 
   connect(a.about, &QAction::triggered, this, &MainWindow::showAbout);
 
@@ -227,7 +247,8 @@ void MainWindow::rebuildRecentMenu() {
 void MainWindow::updateForModel() {
   const bool has = document_->hasModel();
   for (QAction* a : {actions_.closeModel, actions_.loadMotion, actions_.loadMarkers,
-                     actions_.saveModelAs, actions_.resetPose})
+                     actions_.saveModelAs, actions_.resetPose, actions_.inverseKinematics,
+                     actions_.inverseDynamics, actions_.forwardDynamics, actions_.plot})
     a->setEnabled(has);
   if (!has) {
     setWindowTitle(tr("Kinesim"));
@@ -237,6 +258,177 @@ void MainWindow::updateForModel() {
   if (document_->hasMotion()) title += " - " + QFileInfo(document_->getMotionName()).fileName();
   setWindowTitle(title + " - " + tr("Kinesim"));
   setWindowFilePath(document_->getModelPath());
+}
+
+namespace {
+// Makes the dialog on first use (calling `made` on it once), then shows it.
+template <class Dialog, class Made>
+Dialog* openDialog(Dialog*& dialog, ModelDocument& document, QWidget* parent, Made made) {
+  if (!dialog) {
+    dialog = new Dialog(document, parent);
+    made(dialog);
+  }
+  dialog->show();
+  dialog->raise();
+  dialog->activateWindow();
+  return dialog;
+}
+
+template <class Window>
+void showWindow(Window* w) {
+  w->show();
+  w->raise();
+  w->activateWindow();
+}
+
+// A result's name in the plotter: its file's name, or `fallback`.
+QString getTableName(const std::string& path, const QString& fallback) {
+  const QString name = QFileInfo(QString::fromStdString(path)).fileName();
+  return name.isEmpty() ? fallback : name;
+}
+}  // namespace
+
+InverseKinematicsDialog* MainWindow::openInverseKinematicsDialog() {
+  return openDialog(ikDialog_, *document_, this,
+                    [this](InverseKinematicsDialog* d) { connectDialogResults(d); });
+}
+
+InverseDynamicsDialog* MainWindow::openInverseDynamicsDialog() {
+  return openDialog(idDialog_, *document_, this,
+                    [this](InverseDynamicsDialog* d) { connectDialogResults(d); });
+}
+
+ForwardDynamicsDialog* MainWindow::openForwardDynamicsDialog() {
+  return openDialog(fdDialog_, *document_, this,
+                    [this](ForwardDynamicsDialog* d) { connectDialogResults(d); });
+}
+
+PlotterWindow* MainWindow::ensurePlotter() {
+  if (!plotter_) {
+    plotter_ = new PlotterWindow(this);
+    plotter_->setObjectName("plotterWindow");
+    plotter_->setDocument(document_.get());
+  }
+  return plotter_;
+}
+
+PlotterWindow* MainWindow::openPlotter() {
+  PlotterWindow* p = ensurePlotter();
+  showWindow(p);
+  return p;
+}
+
+ExcitationEditor* MainWindow::openExcitationEditor() {
+  if (!excitationEditor_) {
+    excitationEditor_ = new ExcitationEditor(this);
+    excitationEditor_->setObjectName("excitationEditor");
+    connect(
+        excitationEditor_, &ExcitationEditor::simulationFinished, this,
+        [this](const Table& statesDegrees, const Table& controls) {
+          const QString name =
+              tr("Excitation editor: %1")
+                  .arg(QString::fromStdString(excitationEditor_->getForwardSettings().name));
+          QString error;
+          // The editor's model is the setup's; the document plays the
+          // motion if it has the same coordinates.
+          if (!document_->hasModel() || !document_->setMotion(statesDegrees, name, &error))
+            log::warn(
+                "The excitation editor's result was not loaded into the viewer: " +
+                (document_->hasModel() ? error.toStdString() : std::string("no model is open")) +
+                ".");
+          addForwardResultsToPlotter(QStringLiteral("excitation_editor"), statesDegrees, controls);
+        });
+  }
+  // Without a setup of its own, the editor simulates what the Forward
+  // Dynamics dialog describes, starting from its controls file.
+  if (fdDialog_ && !excitationEditor_->hasForwardSettings()) {
+    try {
+      const ForwardSettings fd = fdDialog_->getSettings();
+      excitationEditor_->setForwardSettings(fd);
+      if (excitationEditor_->getControlSet().controls.empty())
+        for (const ControlSetControllerSettings& c : fd.controllers)
+          if (c.enabled && !c.controlsFile.empty() && c.controlsFile != "Unassigned") {
+            QString error;
+            if (!excitationEditor_->openControlSet(
+                    QString::fromStdString(fd.resolvePath(c.controlsFile)), &error))
+              log::warn("Excitation editor: " + error.toStdString());
+            break;
+          }
+    } catch (const std::exception&) {
+      // The dialog's form cannot run yet: the editor waits for a setup.
+    }
+  }
+  showWindow(excitationEditor_);
+  return excitationEditor_;
+}
+
+void MainWindow::connectDialogResults(InverseKinematicsDialog* ik) {
+  connect(ik, &InverseKinematicsDialog::resultsUpdated, this, [this, ik] {
+    const InverseKinematicsResults* r = ik->getResults();
+    if (!r) return;
+    std::string path;
+    try {
+      path = ik->getSettings().getOutputMotionPath();
+    } catch (const std::exception&) {
+      // The form changed since: the generic name.
+    }
+    const QString name = getTableName(path, QStringLiteral("inverse_kinematics"));
+    PlotterWindow* p = ensurePlotter();
+    p->addTable(name, r->coordinates);
+    // Per-frame errors, whether or not the setup writes them to a file.
+    p->addTable(name + " marker errors", r->markerErrors.getNumColumns() > 0
+                                             ? r->markerErrors
+                                             : makeIKMarkerErrorsTable(r->solution));
+  });
+}
+
+void MainWindow::connectDialogResults(InverseDynamicsDialog* id) {
+  connect(id, &ToolDialog::runFinished, this, [this, id](ToolOutcome outcome) {
+    if (outcome != ToolOutcome::Succeeded || id->getResults().empty()) return;
+    PlotterWindow* p = ensurePlotter();
+    const auto& results = id->getResults();
+    for (const InverseDynamicsDialog::Result& r : results)
+      p->addTable(getTableName(r.outputPath.toStdString(), QStringLiteral("inverse_dynamics")),
+                  r.results.generalizedForces);
+    if (results.size() < 2) return;
+    // Compare cutoffs: one moment, every cutoff overlaid. The tutorial's
+    // knee moment when the model has it, otherwise the first coordinate's.
+    const Table& first = results[0].results.generalizedForces;
+    if (first.getNumColumns() == 0) return;
+    const std::string column = first.findColumnIndex("knee_angle_r_moment") >= 0
+                                   ? std::string("knee_angle_r_moment")
+                                   : first.getLabels()[0];
+    p->clearCurves();
+    for (const InverseDynamicsDialog::Result& r : results) {
+      const QString cutoff = r.cutoff > 0 ? QString::number(r.cutoff) + " Hz" : tr("no filter");
+      for (PlotCurve c : makeTableCurves(r.results.generalizedForces, kTimeColumn, {column})) {
+        c.name += " (" + cutoff.toStdString() + ")";
+        p->addCurve(c);
+      }
+    }
+    showWindow(p);
+  });
+}
+
+void MainWindow::connectDialogResults(ForwardDynamicsDialog* fd) {
+  connect(fd, &ToolDialog::runFinished, this, [this, fd](ToolOutcome outcome) {
+    const ForwardResults* r = fd->getResults();
+    if (outcome != ToolOutcome::Succeeded || !r) return;
+    std::string name = "forward";
+    try {
+      name = fd->getSettings().name;
+    } catch (const std::exception&) {
+      // The form changed since: the generic name.
+    }
+    addForwardResultsToPlotter(QString::fromStdString(name), r->statesDegrees, r->controls);
+  });
+}
+
+void MainWindow::addForwardResultsToPlotter(const QString& prefix, const Table& statesDegrees,
+                                            const Table& controls) {
+  PlotterWindow* p = ensurePlotter();
+  p->addTable(prefix + "_states_degrees.mot", statesDegrees);
+  p->addTable(prefix + "_controls.sto", controls);
 }
 
 void MainWindow::showAbout() {

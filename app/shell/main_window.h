@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "app/shell/actions.h"
+#include "core/io/table.h"
 
 class QDockWidget;
 class QMessageBox;
@@ -18,13 +19,18 @@ namespace kinesim {
 
 class AppSettings;
 class CoordinatesPanel;
+class ExcitationEditor;
 class FileController;
+class ForwardDynamicsDialog;
+class InverseDynamicsDialog;
+class InverseKinematicsDialog;
 class MessagesPanel;
 class ModelDocument;
 class ModelView;
 class MotionPlayer;
 class MotionToolbar;
 class NavigatorPanel;
+class PlotterWindow;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -48,6 +54,29 @@ class MainWindow : public QMainWindow {
   QString getLastError() const { return lastError_; }
   QMessageBox* getErrorBox() const { return errorBox_; }
 
+  // The Tools-menu dialogs, made on first use (what the menu items open);
+  // show() opens them. Null until then from the getters.
+  InverseKinematicsDialog* openInverseKinematicsDialog();
+  InverseDynamicsDialog* openInverseDynamicsDialog();
+  ForwardDynamicsDialog* openForwardDynamicsDialog();
+  InverseKinematicsDialog* getInverseKinematicsDialog() const { return ikDialog_; }
+  InverseDynamicsDialog* getInverseDynamicsDialog() const { return idDialog_; }
+  ForwardDynamicsDialog* getForwardDynamicsDialog() const { return fdDialog_; }
+
+  // The plotter (Tools > Plot...) and the excitation editor (Edit >
+  // Excitation Editor...), top-level windows made on first use. The tools'
+  // results are added to the plotter as they arrive (the plotter is made for
+  // them, hidden, if it is not open): IK's coordinates ("<motion file>") and
+  // per-frame marker errors ("<motion file> marker errors"), each ID result
+  // ("<output file>"; with Compare cutoffs the knee moment of every cutoff
+  // is plotted overlaid and the plotter shown), FD's and the excitation
+  // editor's states in degrees and controls. The editor's result motion is
+  // loaded into the viewer.
+  PlotterWindow* openPlotter();
+  ExcitationEditor* openExcitationEditor();
+  PlotterWindow* getPlotter() const { return plotter_; }
+  ExcitationEditor* getExcitationEditor() const { return excitationEditor_; }
+
   // Writes the layout and options to the settings (also done on close).
   void saveSettings();
 
@@ -65,6 +94,13 @@ class MainWindow : public QMainWindow {
   void rebuildRecentMenu();
   void updateForModel();
   void showAbout();
+  // The plotter, made (hidden) if there is none yet.
+  PlotterWindow* ensurePlotter();
+  void connectDialogResults(InverseKinematicsDialog* ik);
+  void connectDialogResults(InverseDynamicsDialog* id);
+  void connectDialogResults(ForwardDynamicsDialog* fd);
+  void addForwardResultsToPlotter(const QString& prefix, const Table& statesDegrees,
+                                  const Table& controls);
 
   // Declared first: the view, the panels and the player refer to it, and
   // the destructor deletes them before members are destroyed.
@@ -80,6 +116,11 @@ class MainWindow : public QMainWindow {
   MotionToolbar* motionToolbar_ = nullptr;
   QMessageBox* errorBox_ = nullptr;
   QString lastError_;
+  InverseKinematicsDialog* ikDialog_ = nullptr;
+  InverseDynamicsDialog* idDialog_ = nullptr;
+  ForwardDynamicsDialog* fdDialog_ = nullptr;
+  PlotterWindow* plotter_ = nullptr;
+  ExcitationEditor* excitationEditor_ = nullptr;
 };
 
 }  // namespace kinesim

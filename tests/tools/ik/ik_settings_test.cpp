@@ -61,8 +61,8 @@ const char* kFullSetup = R"(<?xml version="1.0" encoding="UTF-8" ?>
 
 TEST(IKSettings, ReadsTheTutorialSetup) {
   test::LogCapture log;
-  const InverseKinematicsSettings s =
-      readInverseKinematicsSettings(test::getSourcePath("data/leg39/leg39_swing_IK_Setup.xml"));
+  const InverseKinematicsSettings s = readInverseKinematicsSettings(
+      test::getSharedPath("reference/leg39_ik/leg39_swing_IK_Setup.xml"));
   EXPECT_EQ(s.name, "leg39_IKTool");
   EXPECT_EQ(s.modelFile, "leg39.osim");
   EXPECT_EQ(s.markerFile, "leg39_swing.trc");

@@ -1,0 +1,61 @@
+#include "app/dialogs/form_widgets.h"
+
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLineEdit>
+#include <QPushButton>
+#include <string>
+
+namespace kinesim {
+
+QLineEdit* addFileRow(QFormLayout* form, const QString& label, const char* name, QWidget* parent,
+                      const QString& filter, BrowseKind kind) {
+  auto* edit = new QLineEdit;
+  edit->setObjectName(name);
+  auto* browse = new QPushButton(QObject::tr("Browse..."));
+  auto* row = new QHBoxLayout;
+  row->addWidget(edit, 1);
+  row->addWidget(browse);
+  form->addRow(label, row);
+  QObject::connect(browse, &QPushButton::clicked, parent, [=] {
+    const QString start =
+        edit->text().isEmpty() ? QString() : QFileInfo(edit->text()).absolutePath();
+    QString path;
+    switch (kind) {
+      case BrowseKind::OpenFile:
+        path = QFileDialog::getOpenFileName(parent, label, start, filter);
+        break;
+      case BrowseKind::SaveFile:
+        path = QFileDialog::getSaveFileName(parent, label, start, filter);
+        break;
+      case BrowseKind::Folder:
+        path = QFileDialog::getExistingDirectory(parent, label, edit->text());
+        break;
+    }
+    if (!path.isEmpty()) {
+      edit->setText(path);
+      emit edit->editingFinished();
+    }
+  });
+  return edit;
+}
+
+QDoubleSpinBox* makeTimeBox(const char* name) {
+  auto* box = new QDoubleSpinBox;
+  box->setObjectName(name);
+  box->setDecimals(9);
+  box->setRange(-1e6, 1e6);
+  box->setSingleStep(0.01);
+  box->setSuffix(" s");
+  return box;
+}
+
+QString makeAbsolutePath(const std::string& path) {
+  if (path.empty()) return QString();
+  return QFileInfo(QString::fromStdString(path)).absoluteFilePath();
+}
+
+}  // namespace kinesim

@@ -1,0 +1,109 @@
+// Tools > Forward Dynamics...: the form follows the setup, and a long
+// simulation neither freezes the window nor outlasts Cancel by more than
+// the 200 ms the issue allows.
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QLabel>
+#include <QLineEdit>
+#include <QSpinBox>
+#include <QTimer>
+#include <cstdio>
+
+#include "app/dialogs/fd_dialog.h"
+#include "app/document/model_document.h"
+#include "gui/tool_dialog_support.h"
+
+namespace kinesim::test {
+namespace {
+
+class FDDialogTest : public GuiTest {
+ protected:
+  void SetUp() override {
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    window_ = makeWindow("fd_dialog_" + name);
+    outputDir_ = makeOutputDir("gui/fd_dialog_out_" + name);
+    ASSERT_TRUE(window_->getFiles().openModel(
+        QString::fromStdString(getSourcePath("data/leg39/leg39_locked_pelvis.osim"))));
+    window_->getActions().forwardDynamics->trigger();
+    dialog_ = window_->getForwardDynamicsDialog();
+    ASSERT_NE(dialog_, nullptr);
+    ASSERT_TRUE(dialog_->loadSettingsFrom(
+        QString::fromStdString(getSourcePath("data/leg39/leg39_swing_FD_Setup.xml"))))
+        << dialog_->getLastError().toStdString();
+    dialog_->getOutputFolderEdit()->setText(QString::fromStdString(outputDir_));
+  }
+
+  std::unique_ptr<MainWindow> window_;
+  ForwardDynamicsDialog* dialog_ = nullptr;
+  std::string outputDir_;
+};
+
+TEST_F(FDDialogTest, LoadingTheSetupFillsBothTabs) {
+  const ForwardSettings file =
+      readForwardSettings(getSourcePath("data/leg39/leg39_swing_FD_Setup.xml"));
+  EXPECT_TRUE(dialog_->getStatesFileEdit()->text().endsWith("leg39_swing_FD_initial_states.sto"));
+  EXPECT_EQ(dialog_->getInitialTimeBox()->value(), file.initialTime);
+  EXPECT_NEAR(dialog_->getFinalTimeBox()->value(), file.finalTime, 1e-6);
+  EXPECT_EQ(dialog_->getIntegratorBox()->currentText(), "RungeKuttaMerson");
+  EXPECT_EQ(dialog_->getToleranceBox()->value(), 1e-5);
+  EXPECT_EQ(dialog_->getMinimumStepBox()->value(), 1e-8);
+  EXPECT_EQ(dialog_->getMaximumStepBox()->value(), 1.0);
+  EXPECT_EQ(dialog_->getMaximumStepsBox()->value(), 20000);
+  // Save then load keeps every setting.
+  dialog_->getIntegratorBox()->setCurrentIndex(2);
+  dialog_->getToleranceBox()->setValue(1e-6);
+  const QString path = QString::fromStdString(outputDir_ + "/saved.xml");
+  ASSERT_TRUE(dialog_->saveSettingsTo(path)) << dialog_->getLastError().toStdString();
+  const ForwardSettings saved = readForwardSettings(path.toStdString());
+  EXPECT_EQ(saved.integrator, ForwardIntegratorMethod::Cvode);
+  EXPECT_EQ(saved.integratorErrorTolerance, 1e-6);
+  EXPECT_EQ(saved, dialog_->getSettings());
+}
+
+TEST_F(FDDialogTest, FinalTimeBeforeInitialTimeIsRefused) {
+  dialog_->getFinalTimeBox()->setValue(dialog_->getInitialTimeBox()->value() - 1);
+  EXPECT_FALSE(dialog_->run());
+  EXPECT_TRUE(dialog_->getLastError().contains("final time"))
+      << dialog_->getLastError().toStdString();
+}
+
+TEST_F(FDDialogTest, LongSimulationKeepsTheEventLoopRunningAndCancelStopsItQuickly) {
+  dialog_->getFinalTimeBox()->setValue(1000);  // minutes of integration
+  int ticks = 0;
+  QTimer timer;
+  QObject::connect(&timer, &QTimer::timeout, [&] { ++ticks; });
+  timer.start(10);
+  ASSERT_TRUE(dialog_->run()) << dialog_->getLastError().toStdString();
+  // Simulated time advances in the status line while the GUI thread runs.
+  ASSERT_TRUE(waitFor([&] { return dialog_->getStatusLabel()->text().startsWith("t = "); }, 30000))
+      << dialog_->getStatusLabel()->text().toStdString();
+  ticks = 0;
+  QElapsedTimer clock;
+  clock.start();
+  waitFor([] { return false; }, 500);
+  const double ms = static_cast<double>(clock.elapsed());
+  EXPECT_TRUE(dialog_->isRunning());
+  // A 10 ms timer fires about 50 times in 500 ms if the loop is free; a
+  // frozen loop would fire once. 10 allows for a loaded machine.
+  std::printf("[ fd cancel ] timer ticks during %.0f ms of simulation: %d\n", ms, ticks);
+  EXPECT_GE(ticks, 10);
+
+  dialog_->getCancelButton()->click();
+  ASSERT_TRUE(waitFor([&] { return !dialog_->isRunning(); }, 5000));
+  const qint64 stopped = dialog_->getRunner()->getCancelAcknowledgedMs();
+  const qint64 latency = dialog_->getRunner()->getCancelLatencyMs();
+  std::printf(
+      "[ fd cancel ] Cancel to integration stopped: %lld ms; to run ended (partial "
+      "results written): %lld ms\n",
+      static_cast<long long>(stopped), static_cast<long long>(latency));
+  EXPECT_EQ(dialog_->getLastOutcome(), ToolOutcome::Cancelled);
+  EXPECT_GE(stopped, 0);
+  EXPECT_LT(stopped, 200);  // the issue's bound, on the simulation itself
+  EXPECT_GE(latency, stopped);
+  EXPECT_TRUE(dialog_->getLastError().contains("partial")) << dialog_->getLastError().toStdString();
+  EXPECT_TRUE(dialog_->getRunButton()->isEnabled());
+}
+
+}  // namespace
+}  // namespace kinesim::test
