@@ -1,6 +1,7 @@
 #include "core/geometry/simbody_loaders.h"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -77,7 +78,21 @@ void checkObjVertex(const std::string& path, int lineNo, const std::string& rest
       throwError(path, lineNo,
                  "a vertex lists " + std::to_string(axis) +
                      " coordinate(s); it needs three numbers, x y z.");
-    const double value = std::strtod(token.c_str(), nullptr);
+    // The whole token must be a number: Simbody formats its own message
+    // for a bad vertex into a fixed buffer with the whole line, which a long
+    // garbage line overflows (found by fuzzing).
+    double value = 0;
+    const char* first = token.c_str() + (token[0] == '+' ? 1 : 0);
+    const char* last = token.c_str() + token.size();
+    const auto [end, ec] = std::from_chars(first, last, value);
+    if (ec == std::errc::result_out_of_range)
+      throwError(
+          path, lineNo,
+          "vertex coordinate " + quoteForMessage(token) + " is out of the range of numbers.");
+    if (ec != std::errc() || end != last)
+      throwError(path, lineNo,
+                 "vertex coordinate " + quoteForMessage(token) +
+                     " is not a number; every vertex needs three numbers, x y z.");
     if (!std::isfinite(value))
       throwError(path, lineNo,
                  "vertex has a non-finite coordinate " + quoteForMessage(token) +

@@ -56,12 +56,21 @@ Outcome runExternalLoads(const uint8_t* data, size_t size) {
   const Model& model = getPendulum();
   static const Table pendulumData =
       readStorage(std::string(KINESIM_SOURCE_DIR) + "/tests/data/id/pendulum_grf.mot");
-  return runReader(kTarget, {"loads.xml", "/fuzz/"}, [&] {
-    const ExternalLoadsDescription d = parseExternalLoads(xmlText, "/fuzz/loads.xml");
-    const Table table = split == std::string::npos
-                            ? pendulumData
-                            : parseStorage(input.substr(split + std::string(kDataSeparator).size()),
-                                           d.getDataFilePath());
+  ExternalLoadsDescription d;
+  const Outcome described = runReader(kTarget, {"loads.xml", "/fuzz/"},
+                                      [&] { d = parseExternalLoads(xmlText, "/fuzz/loads.xml"); });
+  if (described == Outcome::Rejected) return described;
+  // An error in the data file names the data file (and its line), not the
+  // loads file that points at it.
+  Table table = pendulumData;
+  if (split != std::string::npos) {
+    const Outcome read = runReader(kTarget, {d.getDataFilePath()}, [&] {
+      table = parseStorage(input.substr(split + std::string(kDataSeparator).size()),
+                           d.getDataFilePath());
+    });
+    if (read == Outcome::Rejected) return read;
+  }
+  return runReader(kTarget, {"loads.xml", "/fuzz/", d.getDataFilePath()}, [&] {
     const ExternalLoads loads(model, d, table);
     if (table.getNumRows() == 0) return;
     const double t0 = table.getTime(0), t1 = table.getTime(table.getNumRows() - 1);
