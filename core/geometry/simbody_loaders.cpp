@@ -15,7 +15,11 @@ namespace kinesim {
 
 namespace {
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+// As Simbody's reader (std::isspace in the C locale): vertical tabs and form
+// feeds separate too, or a line it reads as a vertex would escape our checks.
+bool isSpace(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
+}
 
 // Replaces runs of whitespace by one space and trims.
 std::string collapseSpaces(const std::string& s) {

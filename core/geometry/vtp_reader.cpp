@@ -221,8 +221,8 @@ int64_t VtpReader::readCount(const XMLElement* piece, const char* name, bool req
   }
   int64_t n = 0;
   if (!parseWhole(text, n) || n < 0 || n > INT_MAX) {
-    fail(piece, std::string(name) + "='" + text +
-                    "' is not a count (a whole number from 0 to 2147483647).");
+    fail(piece, std::string(name) + "=" + quoteForMessage(text) +
+                    " is not a count (a whole number from 0 to 2147483647).");
   }
   return n;
 }
@@ -254,7 +254,7 @@ ArrayRef VtpReader::describeArray(const XMLElement* e) const {
   if (const char* n = e->Attribute("NumberOfComponents")) {
     int64_t c = 0;
     if (!parseWhole(n, c) || c < 1 || c > 1000) {
-      fail(e, std::string("NumberOfComponents='") + n + "' is not a positive whole number.");
+      fail(e, "NumberOfComponents=" + quoteForMessage(n) + " is not a positive whole number.");
     }
     a.components = static_cast<int>(c);
   }
@@ -432,7 +432,8 @@ SimTK::PolygonalMesh VtpReader::read() {
     const char* encoding = section->Attribute("encoding");
     appendedEncoding_ = encoding ? encoding : "";
     if (appendedEncoding_ != "raw" && appendedEncoding_ != "base64") {
-      fail(section, "has encoding='" + appendedEncoding_ + "'; expected raw or base64.");
+      fail(section,
+           "has encoding=" + quoteForMessage(appendedEncoding_) + "; expected raw or base64.");
     }
     collectAppendedOffsets(root);
     std::sort(appendedOffsets_.begin(), appendedOffsets_.end());
