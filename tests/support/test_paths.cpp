@@ -1,5 +1,7 @@
 #include "support/test_paths.h"
 
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -57,6 +59,20 @@ std::string LogCapture::getText() const {
 
 bool LogCapture::contains(const std::string& needle) const {
   return getText().find(needle) != std::string::npos;
+}
+
+CommandResult runCommand(const std::string& commandLine) {
+  CommandResult r;
+  FILE* p = popen((commandLine + " 2>&1").c_str(), "r");
+  if (!p) {
+    r.status = -1;
+    return r;
+  }
+  std::array<char, 4096> buf;
+  size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  r.status = pclose(p);
+  return r;
 }
 
 }  // namespace kinesim::test

@@ -16,6 +16,14 @@ std::string makeOutputDir(const std::string& name);
 std::string readFile(const std::string& path);
 void writeFile(const std::string& path, const std::string& content);
 
+// Runs a shell command line; its exit status (as pclose gives it) and its
+// standard output and error together.
+struct CommandResult {
+  int status = 0;
+  std::string output;
+};
+CommandResult runCommand(const std::string& commandLine);
+
 // Captures log messages while alive.
 class LogCapture {
  public:

@@ -1,8 +1,6 @@
 // kinesim-cmd info and run-tool, run as a user runs them.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <string>
 
 #include "support/test_paths.h"
@@ -10,25 +8,13 @@
 namespace kinesim {
 namespace {
 
-struct CommandResult {
-  int status = 0;
-  std::string output;
-};
-
-CommandResult runCommand(const std::string& args) {
-  const std::string cmd = std::string(KINESIM_CMD_PATH) + " " + args + " 2>&1";
-  CommandResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  r.status = pclose(p);
-  return r;
+test::CommandResult runCommand(const std::string& args) {
+  return test::runCommand(std::string(KINESIM_CMD_PATH) + " " + args);
 }
 
 TEST(KinesimCmdInfo, DescribesLeg39) {
-  const CommandResult info = runCommand("info " + test::getSourcePath("models/leg39/leg39.osim"));
+  const test::CommandResult info =
+      runCommand("info " + test::getSourcePath("models/leg39/leg39.osim"));
   ASSERT_EQ(info.status, 0) << info.output;
   const std::string& o = info.output;
   EXPECT_NE(o.find("Bodies (7)"), std::string::npos) << o;
@@ -44,7 +30,7 @@ TEST(KinesimCmdInfo, DescribesLeg39) {
 }
 
 TEST(KinesimCmdInfo, MissingModelIsAClearError) {
-  const CommandResult r = runCommand("info /nonexistent/model.osim");
+  const test::CommandResult r = runCommand("info /nonexistent/model.osim");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("/nonexistent/model.osim: cannot open the file"), std::string::npos)
       << r.output;
@@ -54,7 +40,7 @@ TEST(KinesimCmdRunTool, UnknownToolIsAClearError) {
   const std::string dir = test::makeOutputDir("cmd_unknown_tool");
   test::writeFile(dir + "/setup.xml",
                   "<OpenSimDocument Version=\"40000\"><ScaleTool name=\"s\"/></OpenSimDocument>");
-  const CommandResult r = runCommand("run-tool " + dir + "/setup.xml");
+  const test::CommandResult r = runCommand("run-tool " + dir + "/setup.xml");
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find("<ScaleTool> is not a tool Kinesim can run"), std::string::npos)
       << r.output;

@@ -3,7 +3,6 @@
 // copy of the repository's models/ and data/ so the source tree is untouched.
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -16,21 +15,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandResult {
-  int status = 0;
-  std::string output;
-};
-
-CommandResult runTool(const std::string& setup) {
-  const std::string cmd = std::string(KINESIM_CMD_PATH) + " run-tool '" + setup + "' 2>&1";
-  CommandResult r;
-  FILE* p = popen(cmd.c_str(), "r");
-  if (!p) return r;
-  std::array<char, 4096> buf;
-  size_t n;
-  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
-  r.status = pclose(p);
-  return r;
+test::CommandResult runTool(const std::string& setup) {
+  return test::runCommand(std::string(KINESIM_CMD_PATH) + " run-tool '" + setup + "'");
 }
 
 // OUT/models/leg39 and OUT/data/leg39, as in the repository.
@@ -49,16 +35,16 @@ TEST(ShippedSetups, RunInTutorialOrder) {
   const std::string dir = copyShippedFiles();
   fs::remove(dir + "/leg39_swing_ik.sto");
 
-  const CommandResult ik = runTool(dir + "/leg39_swing_IK_Setup.xml");
+  const test::CommandResult ik = runTool(dir + "/leg39_swing_IK_Setup.xml");
   ASSERT_EQ(ik.status, 0) << ik.output;
   const Table motion = readStorage(dir + "/leg39_swing_ik.sto");
   EXPECT_EQ(motion.getNumRows(), 28);
   EXPECT_GE(motion.findColumnIndex("knee_angle_r"), 0);
 
-  const CommandResult shortIk = runTool(dir + "/leg39_swing_short_IK_Setup.xml");
+  const test::CommandResult shortIk = runTool(dir + "/leg39_swing_short_IK_Setup.xml");
   ASSERT_EQ(shortIk.status, 0) << shortIk.output;
 
-  const CommandResult id = runTool(dir + "/leg39_swing_ID_Setup.xml");
+  const test::CommandResult id = runTool(dir + "/leg39_swing_ID_Setup.xml");
   ASSERT_EQ(id.status, 0) << id.output;
   const Table torques = readStorage(dir + "/leg39_swing_ID.sto");
   EXPECT_EQ(torques.getNumRows(), motion.getNumRows());
@@ -71,7 +57,7 @@ TEST(ShippedSetups, RunInTutorialOrder) {
     if (name.size() < 10 || name.substr(name.size() - 10) != "_Setup.xml") continue;
     if (name.find("_IK_") != std::string::npos || name.find("_ID_") != std::string::npos) continue;
     SCOPED_TRACE(name);
-    const CommandResult r = runTool(e.path().string());
+    const test::CommandResult r = runTool(e.path().string());
     EXPECT_EQ(r.status, 0) << r.output;
     ++others;
   }
