@@ -4,7 +4,6 @@
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QFormLayout>
-#include <QHBoxLayout>
 #include <QLabel>
 #include <QLineEdit>
 #include <QSpinBox>
@@ -58,13 +57,7 @@ ForwardDynamicsDialog::ForwardDynamicsDialog(ModelDocument& document, QWidget* p
                              tr("Controls (*.xml *.sto)"), BrowseKind::OpenFile);
   statesFile_ = addFileRow(mainForm, tr("Initial states:"), "statesFile", this,
                            tr("States (*.sto)"), BrowseKind::OpenFile);
-  initialTime_ = makeTimeBox("initialTime");
-  finalTime_ = makeTimeBox("finalTime");
-  auto* range = new QHBoxLayout;
-  range->addWidget(initialTime_);
-  range->addWidget(new QLabel(tr("to")));
-  range->addWidget(finalTime_);
-  mainForm->addRow(tr("Time range:"), range);
+  addTimeRangeRow(mainForm, "initialTime", "finalTime", initialTime_, finalTime_);
   externalLoads_ = addFileRow(mainForm, tr("External loads:"), "externalLoads", this,
                               tr("External loads (*.xml)"), BrowseKind::OpenFile);
   outputFolder_ = addFileRow(mainForm, tr("Output folder:"), "outputFolder", this, QString(),

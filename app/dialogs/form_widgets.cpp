@@ -5,6 +5,7 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
 #include <string>
@@ -51,6 +52,17 @@ QDoubleSpinBox* makeTimeBox(const char* name) {
   box->setSingleStep(0.01);
   box->setSuffix(" s");
   return box;
+}
+
+void addTimeRangeRow(QFormLayout* form, const char* startName, const char* endName,
+                     QDoubleSpinBox*& start, QDoubleSpinBox*& end) {
+  start = makeTimeBox(startName);
+  end = makeTimeBox(endName);
+  auto* range = new QHBoxLayout;
+  range->addWidget(start);
+  range->addWidget(new QLabel(QObject::tr("to")));
+  range->addWidget(end);
+  form->addRow(QObject::tr("Time range:"), range);
 }
 
 QString makeAbsolutePath(const std::string& path) {

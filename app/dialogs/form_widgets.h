@@ -21,6 +21,11 @@ QLineEdit* addFileRow(QFormLayout* form, const QString& label, const char* name,
 // A spin box for a time in seconds (9 decimals: setup times such as -0.03333333 stay exact).
 QDoubleSpinBox* makeTimeBox(const char* name);
 
+// A "Time range:" row of two time boxes ("<start> to <end>"), named
+// startName and endName; the boxes are returned through start and end.
+void addTimeRangeRow(QFormLayout* form, const char* startName, const char* endName,
+                     QDoubleSpinBox*& start, QDoubleSpinBox*& end);
+
 // A path as an absolute one (empty stays empty).
 QString makeAbsolutePath(const std::string& path);
 

@@ -65,13 +65,7 @@ InverseDynamicsDialog::InverseDynamicsDialog(ModelDocument& document, QWidget* p
   filterRow->addStretch(1);
   inputForm->addRow(tr("Low-pass filter:"), filterRow);
   connect(filter_, &QCheckBox::toggled, cutoff_, &QWidget::setEnabled);
-  startTime_ = makeTimeBox("startTime");
-  endTime_ = makeTimeBox("endTime");
-  auto* range = new QHBoxLayout;
-  range->addWidget(startTime_);
-  range->addWidget(new QLabel(tr("to")));
-  range->addWidget(endTime_);
-  inputForm->addRow(tr("Time range:"), range);
+  addTimeRangeRow(inputForm, "startTime", "endTime", startTime_, endTime_);
   externalLoads_ = addFileRow(inputForm, tr("External loads:"), "externalLoads", this,
                               tr("External loads (*.xml)"), BrowseKind::OpenFile);
   // As in OpenSim's dialog: muscles are left out unless asked for, since

@@ -8,7 +8,6 @@
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGroupBox>
-#include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
@@ -61,13 +60,7 @@ InverseKinematicsDialog::InverseKinematicsDialog(ModelDocument& document, QWidge
                            tr("Marker data (*.trc)"), BrowseKind::OpenFile);
   coordinateFile_ = addFileRow(trialForm, tr("Coordinate data (optional):"), "coordinateFile", this,
                                tr("Motions (*.mot *.sto)"), BrowseKind::OpenFile);
-  startTime_ = makeTimeBox("startTime");
-  endTime_ = makeTimeBox("endTime");
-  auto* range = new QHBoxLayout;
-  range->addWidget(startTime_);
-  range->addWidget(new QLabel(tr("to")));
-  range->addWidget(endTime_);
-  trialForm->addRow(tr("Time range:"), range);
+  addTimeRangeRow(trialForm, "startTime", "endTime", startTime_, endTime_);
   getFormLayout()->addWidget(trial);
   connect(markerFile_, &QLineEdit::editingFinished, this,
           &InverseKinematicsDialog::fillTimeRangeFromMarkers);
