@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_support.h"
 #include "core/log.h"
 #include "core/model/osim_reader.h"
 #include "tools/forward/forward_dynamics.h"
@@ -129,20 +130,10 @@ void BM_Psoas_WholeCommand(benchmark::State& st) {
   const std::string setup = out + "/leg39_FD_locked_psoas_Setup.xml";
   for (auto _ : st) {
     const auto start = std::chrono::steady_clock::now();
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      const int devnull = ::open("/dev/null", O_WRONLY);
-      ::dup2(devnull, 1);
-      ::dup2(devnull, 2);
-      ::execl(KINESIM_CMD_PATH, KINESIM_CMD_PATH, "run-tool", setup.c_str(),
-              static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    int status = 0;
-    ::waitpid(pid, &status, 0);
+    const bool ok = kinesim::bench::runToolCommand(KINESIM_CMD_PATH, setup);
     st.SetIterationTime(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    if (!ok) {
       st.SkipWithError("kinesim-cmd run-tool failed");
       break;
     }

@@ -17,6 +17,7 @@
 #include <new>
 #include <vector>
 
+#include "bench/bench_support.h"
 #include "core/io/storage.h"
 #include "core/log.h"
 #include "core/model/osim_reader.h"
@@ -147,16 +148,7 @@ void BM_IdCommandProcess(benchmark::State& st) {
   const std::string setup =
       dir + "/leg39_ID_" + setupName(static_cast<int>(st.range(0))) + "_Setup.xml";
   for (auto _ : st) {
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      const int devnull = ::open("/dev/null", O_WRONLY);
-      ::dup2(devnull, 1);
-      ::execl(cmd.c_str(), cmd.c_str(), "run-tool", setup.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    if (!kinesim::bench::runToolCommand(cmd.string(), setup)) {
       st.SkipWithError("kinesim-cmd failed");
       return;
     }

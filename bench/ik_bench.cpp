@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <string>
 
+#include "bench/bench_support.h"
 #include "core/model/osim_reader.h"
 #include "tools/ik/ik_command.h"
 #include "tools/ik/ik_settings.h"
@@ -62,17 +63,24 @@ struct Loaded {
   }
 };
 
-// All 28 frames, model and markers in memory: what solve() costs.
-void BM_IkInProcess(benchmark::State& st) {
-  Loaded l;
+// Each iteration runs `before`, then solves every frame; counts frames/s.
+template <class Before>
+void solveAllFramesEachIteration(benchmark::State& st, Loaded& l, Before&& before) {
   long frames = 0;
   for (auto _ : st) {
+    before();
     const kinesim::IKSolution s = l.solver->solve();
     frames += static_cast<long>(s.frames.size());
     benchmark::DoNotOptimize(s.frames.back().coordinates[0]);
   }
   st.counters["frames_per_s"] =
       benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+}
+
+// All 28 frames, model and markers in memory: what solve() costs.
+void BM_IkInProcess(benchmark::State& st) {
+  Loaded l;
+  solveAllFramesEachIteration(st, l, [] {});
 }
 BENCHMARK(BM_IkInProcess)->Unit(benchmark::kMicrosecond);
 
@@ -80,31 +88,18 @@ BENCHMARK(BM_IkInProcess)->Unit(benchmark::kMicrosecond);
 // exercise), which rebuilds the problem, then solve all frames again.
 void BM_IkResolveAfterWeightChange(benchmark::State& st) {
   Loaded l;
-  long frames = 0;
   bool low = false;
-  for (auto _ : st) {
+  solveAllFramesEachIteration(st, l, [&] {
     low = !low;
     l.solver->setTaskWeight(kinesim::IKTaskType::Marker, "R.Toe.Tip", low ? 1.0 : 100.0);
-    const kinesim::IKSolution s = l.solver->solve();
-    frames += static_cast<long>(s.frames.size());
-    benchmark::DoNotOptimize(s.frames.back().coordinates[0]);
-  }
-  st.counters["frames_per_s"] =
-      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+  });
 }
 BENCHMARK(BM_IkResolveAfterWeightChange)->Unit(benchmark::kMicrosecond);
 
 // The same frames by Simbody's Assembler set up as OpenSim sets it up.
 void BM_IkSimbodyAssemblerInProcess(benchmark::State& st) {
   Loaded l(kinesim::IKSolverMethod::SimbodyAssembler);
-  long frames = 0;
-  for (auto _ : st) {
-    const kinesim::IKSolution s = l.solver->solve();
-    frames += static_cast<long>(s.frames.size());
-    benchmark::DoNotOptimize(s.frames.back().coordinates[0]);
-  }
-  st.counters["frames_per_s"] =
-      benchmark::Counter(static_cast<double>(frames), benchmark::Counter::kIsRate);
+  solveAllFramesEachIteration(st, l, [] {});
 }
 BENCHMARK(BM_IkSimbodyAssemblerInProcess)->Unit(benchmark::kMillisecond);
 
@@ -125,17 +120,7 @@ void BM_IkCommandProcess(benchmark::State& st) {
   }
   const std::string setup = makeScratchCopy() + "/leg39_swing_IK_Setup.xml";
   for (auto _ : st) {
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      const int devnull = ::open("/dev/null", O_WRONLY);
-      ::dup2(devnull, 1);
-      ::dup2(devnull, 2);
-      ::execl(cmd.c_str(), cmd.c_str(), "run-tool", setup.c_str(), static_cast<char*>(nullptr));
-      ::_exit(127);
-    }
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    if (!kinesim::bench::runToolCommand(cmd.string(), setup)) {
       st.SkipWithError("kinesim-cmd failed");
       return;
     }
