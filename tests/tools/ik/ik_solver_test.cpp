@@ -12,28 +12,14 @@
 #include "core/model/osim_reader.h"
 #include "support/test_paths.h"
 #include "tools/ik/ik_settings.h"
+#include "tools/ik/ik_short_trial.h"
 #include "tools/ik/ik_solver.h"
 
 namespace kinesim {
 namespace {
 
-struct Short {
-  std::unique_ptr<Model> model;
-  InverseKinematicsSettings settings;
-  Short() {
-    OsimReadOptions o;
-    o.findMeshes = false;
-    o.logWarnings = false;
-    model = loadModel(test::getSourcePath("models/leg39/leg39.osim"), o);
-    test::LogCapture quiet;  // the setup's empty time_range warns
-    settings = readInverseKinematicsSettings(
-        test::getSourcePath("data/leg39/leg39_swing_short_IK_Setup.xml"));
-  }
-  InverseKinematicsSolver makeSolver() const {
-    return InverseKinematicsSolver(*model,
-                                   readTrc(test::getSourcePath("data/leg39/leg39_swing_short.trc")),
-                                   Table(), settings);
-  }
+struct Short : test::ShortTrial {
+  Short() : test::ShortTrial() {}
 };
 
 double maxDifference(const IKSolution& a, const IKSolution& b) {
