@@ -526,6 +526,25 @@ void checkText(const std::string& what, const std::string& text, bool allowSpace
                 (allowSpaces ? "a line break." : "a space, tab or line break."));
 }
 
+// True if readHeader would take this first line for a header key, the SIMM
+// banner or endheader rather than for the table's name.
+bool nameReadsAsHeaderLine(const std::string& name) {
+  const std::string_view line = trim(name);
+  if (line.empty()) return false;
+  const std::string_view key = line.substr(0, line.find_first_of(" \t="));
+  if (key == "endheader" || line == kSimmBanner || isKnownHeaderKey(key)) return true;
+  const size_t eq = line.find('=');
+  return eq != std::string_view::npos && isKnownHeaderKey(trim(line.substr(0, eq)));
+}
+
+// The name with its first '=' and blanks made '_', which reads back as a name.
+std::string sanitizedNameHint(const std::string& name) {
+  std::string out(trim(name));
+  for (char& c : out)
+    if (c == '=' || c == ' ' || c == '\t') c = '_';
+  return "table_" + out;
+}
+
 }  // namespace
 
 Table parseStorage(const std::string& text, const std::string& pathForMessages) {
@@ -554,6 +573,14 @@ std::string formatStorage(const Table& table, const StorageWriteOptions& options
     throw Error("cannot write the storage file: precision " + std::to_string(p) +
                 " is outside 0..100.");
   checkText("the name", table.getName(), true);
+  // The name is the first line, and a first line that is a header key is read
+  // as that key (files without a name line exist): such a name would not come
+  // back, so it is refused rather than silently lost.
+  if (nameReadsAsHeaderLine(table.getName()))
+    throw Error("cannot write the storage file: the name " + quote(table.getName()) +
+                " would be read back as a header line, not as the name; rename the table "
+                "(for example to \"" +
+                sanitizedNameHint(table.getName()) + "\").");
   for (const std::string& label : table.getLabels()) {
     if (label.empty()) throw Error("cannot write the storage file: a column label is empty.");
     checkText("the column label", label, false);

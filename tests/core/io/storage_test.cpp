@@ -317,6 +317,32 @@ TEST(StorageWriteTest, RejectsTablesItCouldNotReadBack) {
   EXPECT_FALSE(fs::exists(path));
 }
 
+// A name that the reader would take for a header line (the fuzz finding
+// fuzz/regressions/storage/storage_name_changes_on_round_trip.mot: a SIMM
+// "name version=4" line made the name "version=4", which read back as the
+// version key) is refused when written; names that are not header lines,
+// '=' included, come back unchanged.
+TEST(StorageWriteTest, RefusesNamesThatWouldReadBackAsHeaderLines) {
+  for (const char* name : {"version=4", "nRows=3", "inDegrees yes", "endheader", "name x",
+                           "# SIMM Motion File Header:", " DataType = double"}) {
+    Table t({"a"});
+    t.setName(name);
+    const std::string message = getErrorMessage([&] { formatStorage(t); });
+    EXPECT_CONTAINS(message, "would be read back as a header line") << name;
+    EXPECT_CONTAINS(message, "table_") << name;
+  }
+  for (const char* name : {"Coordinates", "a=b", "time series", "versions of it", ""}) {
+    Table t({"a"});
+    t.setName(name);
+    t.appendRow(0.0, {1.0});
+    EXPECT_EQ(parseStorage(formatStorage(t), "rt.sto").getName(), name) << name;
+  }
+  const Table read = parseStorage(
+      "first\nname version=4\nnRows=1\nnColumns=2\nendheader\ntime\ta\n0\t1\n", "in.sto");
+  EXPECT_EQ(read.getName(), "version=4");
+  EXPECT_CONTAINS(getErrorMessage([&] { formatStorage(read); }), "'version=4' would be read back");
+}
+
 // ---- Formats and header rules ----
 
 TEST(StorageReadTest, ReadsTheVersion3TableFormat) {
