@@ -54,6 +54,12 @@ if(KINESIM_SANITIZE OR KINESIM_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # With the sanitizers' instrumentation GCC 12 reports maybe-uninitialized
+    # inside libstdc++'s std::function and std::regex (false positives, GCC
+    # bug 105562); that one warning is off in this build only.
+    target_compile_options(kinesim_warnings INTERFACE -Wno-maybe-uninitialized)
+  endif()
   if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     # Clang links its sanitizer runtime statically into executables only, so
     # the shared libkinesim_cvode (linked with --no-undefined) could not

@@ -13,6 +13,7 @@
 #include "app/document/model_document.h"
 #include "core/error.h"
 #include "core/log.h"
+#include "tools/forward/pose_states.h"
 
 namespace kinesim {
 
@@ -55,9 +56,28 @@ ForwardDynamicsDialog::ForwardDynamicsDialog(ModelDocument& document, QWidget* p
   auto* mainForm = new QFormLayout(main);
   controlsFile_ = addFileRow(mainForm, tr("Controls:"), "controlsFile", this,
                              tr("Controls (*.xml *.sto)"), BrowseKind::OpenFile);
+  initialStateSource_ = new QComboBox;
+  initialStateSource_->setObjectName("initialStateSource");
+  initialStateSource_->addItems({tr("States file (empty: the model's defaults)"),
+                                 tr("Current pose"), tr("Loaded motion at time")});
+  mainForm->addRow(tr("Start from:"), initialStateSource_);
   statesFile_ = addFileRow(mainForm, tr("Initial states:"), "statesFile", this,
                            tr("States (*.sto)"), BrowseKind::OpenFile);
+  motionTime_ = new QDoubleSpinBox;
+  motionTime_->setObjectName("motionTime");
+  motionTime_->setDecimals(4);
+  motionTime_->setSingleStep(0.01);
+  motionTime_->setSuffix(" s");
+  mainForm->addRow(tr("Motion time:"), motionTime_);
   addTimeRangeRow(mainForm, "initialTime", "finalTime", initialTime_, finalTime_);
+  connect(initialStateSource_, qOverload<int>(&QComboBox::currentIndexChanged), this,
+          [this] { updateInitialStateRows(); });
+  // A run from a motion's time starts at that time (as a states file's row
+  // sets the initial time), so the time range follows the choice.
+  connect(motionTime_, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this](double t) {
+    if (getInitialStateSource() == InitialStateSource::LoadedMotion) initialTime_->setValue(t);
+  });
+  connect(&document, &ModelDocument::motionChanged, this, [this] { updateForMotion(); });
   externalLoads_ = addFileRow(mainForm, tr("External loads:"), "externalLoads", this,
                               tr("External loads (*.xml)"), BrowseKind::OpenFile);
   outputFolder_ = addFileRow(mainForm, tr("Output folder:"), "outputFolder", this, QString(),
@@ -85,8 +105,10 @@ ForwardDynamicsDialog::ForwardDynamicsDialog(ModelDocument& document, QWidget* p
   getFormLayout()->addWidget(tabs);
 
   fillForm(base_);
-  resize(600, 380);
+  resize(600, 420);
   updateForModel();
+  updateForMotion();
+  updateInitialStateRows();
 }
 
 ForwardDynamicsDialog::~ForwardDynamicsDialog() = default;
@@ -104,6 +126,25 @@ void ForwardDynamicsDialog::updateForModel() {
       tr("Model: %1").arg(QString::fromStdString(document().getModel().getName())));
   if (outputFolder_->text().isEmpty())
     outputFolder_->setText(QFileInfo(document().getModelPath()).absolutePath());
+}
+
+ForwardDynamicsDialog::InitialStateSource ForwardDynamicsDialog::getInitialStateSource() const {
+  return static_cast<InitialStateSource>(std::max(0, initialStateSource_->currentIndex()));
+}
+
+void ForwardDynamicsDialog::updateInitialStateRows() {
+  const InitialStateSource source = getInitialStateSource();
+  statesFile_->setEnabled(source == InitialStateSource::StatesFile);
+  motionTime_->setEnabled(source == InitialStateSource::LoadedMotion && document().hasMotion());
+  if (source == InitialStateSource::LoadedMotion) initialTime_->setValue(motionTime_->value());
+}
+
+// The motion time box spans the loaded motion and starts at the time shown.
+void ForwardDynamicsDialog::updateForMotion() {
+  const bool have = document().hasMotion();
+  motionTime_->setRange(have ? document().getStartTime() : 0, have ? document().getEndTime() : 0);
+  if (have) motionTime_->setValue(document().getTime());
+  updateInitialStateRows();
 }
 
 void ForwardDynamicsDialog::readSettingsFile(const QString& path) {
@@ -129,7 +170,13 @@ void ForwardDynamicsDialog::fillForm(const ForwardSettings& s) {
 }
 
 void ForwardDynamicsDialog::writeSettingsFile(const QString& path) {
-  writeForwardSettings(path.toStdString(), getSettings());
+  const ForwardSettings s = getSettings();
+  writeForwardSettings(path.toStdString(), s);
+  if (s.initialStates)
+    log::info(path.toStdString() + ": starting from " + s.initialStatesSource +
+              " is not part of OpenSim's setup file; it keeps states_file " +
+              (s.statesFile.empty() ? std::string("empty (the model's defaults).")
+                                    : "'" + s.statesFile + "'."));
 }
 
 ForwardSettings ForwardDynamicsDialog::getSettings() const {
@@ -146,6 +193,31 @@ ForwardSettings ForwardDynamicsDialog::getSettings() const {
   }
   s.statesFile = statesFile_->text().toStdString();
   s.initialTime = initialTime_->value();
+  switch (getInitialStateSource()) {
+    case InitialStateSource::StatesFile:
+      break;
+    case InitialStateSource::CurrentPose:
+      if (!doc.hasModel())
+        throw Error(
+            "Forward Dynamics: no model is open, so there is no current pose to start from.");
+      s.initialStates = std::make_shared<const Table>(
+          makeStatesTableFromPose(doc.getModel(), doc.getState(), s.initialTime));
+      s.initialStatesSource = "the current pose";
+      break;
+    case InitialStateSource::LoadedMotion: {
+      if (!doc.hasMotion())
+        throw Error(
+            "Forward Dynamics: no motion is loaded to start from; load one (File > Load Motion) "
+            "or choose another initial state.");
+      const std::string name = doc.getMotionName().toStdString();
+      const double t = motionTime_->value();
+      s.initialStates = std::make_shared<const Table>(
+          makeStatesTableFromMotion(doc.getModel(), *doc.getMotion(), name, t));
+      s.initialStatesSource =
+          "the motion " + name + " at t = " + QString::number(t).toStdString() + " s";
+      break;
+    }
+  }
   s.finalTime = finalTime_->value();
   if (!(s.finalTime >= s.initialTime))
     throw Error(

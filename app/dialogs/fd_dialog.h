@@ -1,6 +1,7 @@
 // Tools > Forward Dynamics...: the forward tool (tools/forward) on the
-// current model. The Main tab: controls file, initial states file, time
-// range, external loads, output folder; the Integrator tab: method, error
+// current model. The Main tab: controls file, initial state (a states file,
+// the current pose, or a time of the loaded motion), time range, external
+// loads, output folder; the Integrator tab: method, error
 // tolerance, minimum and maximum step size, maximum number of steps. The
 // progress bar follows simulated time; Cancel stops the integration at its
 // next step (what was computed is kept as *.partial.sto by the tool). The
@@ -34,6 +35,12 @@ class ForwardDynamicsDialog : public ToolDialog {
   QLabel* getModelLabel() const { return modelLabel_; }
   QLineEdit* getControlsFileEdit() const { return controlsFile_; }
   QLineEdit* getStatesFileEdit() const { return statesFile_; }
+  // Where the run starts: the states file (the model's defaults if empty),
+  // the current pose (speeds zero), or the loaded motion at getMotionTimeBox()
+  // (pose_states.h). The last two are not part of OpenSim's setup file.
+  enum class InitialStateSource { StatesFile = 0, CurrentPose = 1, LoadedMotion = 2 };
+  QComboBox* getInitialStateSourceBox() const { return initialStateSource_; }
+  QDoubleSpinBox* getMotionTimeBox() const { return motionTime_; }
   QDoubleSpinBox* getInitialTimeBox() const { return initialTime_; }
   QDoubleSpinBox* getFinalTimeBox() const { return finalTime_; }
   QLineEdit* getExternalLoadsEdit() const { return externalLoads_; }
@@ -58,11 +65,16 @@ class ForwardDynamicsDialog : public ToolDialog {
  private:
   struct RunData;
   void fillForm(const ForwardSettings& s);
+  InitialStateSource getInitialStateSource() const;
+  void updateInitialStateRows();
+  void updateForMotion();
 
   ForwardSettings base_;
   QLabel* modelLabel_ = nullptr;
   QLineEdit* controlsFile_ = nullptr;
   QLineEdit* statesFile_ = nullptr;
+  QComboBox* initialStateSource_ = nullptr;
+  QDoubleSpinBox* motionTime_ = nullptr;
   QDoubleSpinBox* initialTime_ = nullptr;
   QDoubleSpinBox* finalTime_ = nullptr;
   QLineEdit* externalLoads_ = nullptr;

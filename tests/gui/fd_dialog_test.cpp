@@ -12,6 +12,8 @@
 
 #include "app/dialogs/fd_dialog.h"
 #include "app/document/model_document.h"
+#include "core/io/storage.h"
+#include "core/kinematics/motion_pose.h"
 #include "gui/tool_dialog_support.h"
 
 namespace kinesim::test {
@@ -66,6 +68,75 @@ TEST_F(FDDialogTest, FinalTimeBeforeInitialTimeIsRefused) {
   EXPECT_FALSE(dialog_->run());
   EXPECT_TRUE(dialog_->getLastError().contains("final time"))
       << dialog_->getLastError().toStdString();
+}
+
+// The coordinate's index in the open model.
+int findCoordinate(const Model& model, const std::string& name) {
+  for (int c = 0; c < model.getNumCoordinates(); ++c)
+    if (model.getDescription().coordinates[c].name == name) return c;
+  ADD_FAILURE() << "no coordinate " << name;
+  return 0;
+}
+
+double getFirstRowValue(const ForwardResults& r, const std::string& path) {
+  return r.states.getValue(0, r.states.findColumnIndex(path));
+}
+
+const std::string kKnee = "/jointset/knee_r/knee_angle_r/value";
+const std::string kHip = "/jointset/hip_r/hip_angle_r/value";
+
+// "Start from: Current pose": the pose set in the Coordinates panel, at rest.
+TEST_F(FDDialogTest, StartsFromTheCurrentPose) {
+  ModelDocument& doc = window_->getDocument();
+  ASSERT_TRUE(doc.setCoordinateValue(findCoordinate(doc.getModel(), "knee_angle_r"), -0.8));
+  ASSERT_TRUE(doc.setCoordinateValue(findCoordinate(doc.getModel(), "hip_angle_r"), 0.35));
+  dialog_->getInitialStateSourceBox()->setCurrentIndex(
+      static_cast<int>(ForwardDynamicsDialog::InitialStateSource::CurrentPose));
+  EXPECT_FALSE(dialog_->getStatesFileEdit()->isEnabled());
+  dialog_->getFinalTimeBox()->setValue(dialog_->getInitialTimeBox()->value() + 0.02);
+  ASSERT_TRUE(clickRunAndWait(*dialog_)) << dialog_->getLastError().toStdString();
+  ASSERT_EQ(dialog_->getLastOutcome(), ToolOutcome::Succeeded)
+      << dialog_->getLastError().toStdString();
+  const ForwardResults& r = *dialog_->getResults();
+  std::printf("[ fd pose ] first row: knee %.9f hip %.9f (set -0.8, 0.35)\n",
+              getFirstRowValue(r, kKnee), getFirstRowValue(r, kHip));
+  EXPECT_NEAR(getFirstRowValue(r, kKnee), -0.8, 1e-9);  // the pose satisfies the couplers
+  EXPECT_NEAR(getFirstRowValue(r, kHip), 0.35, 1e-9);
+  EXPECT_EQ(getFirstRowValue(r, "/jointset/knee_r/knee_angle_r/speed"), 0.0);
+  EXPECT_FALSE(
+      findLastMessage(*window_->getMessages(), "Starting from the current pose").isEmpty());
+}
+
+// "Start from: Loaded motion at time": the IK motion's pose at 0.2 s, with
+// its speeds, and the run starts at 0.2 s.
+TEST_F(FDDialogTest, StartsFromATimeOfTheLoadedMotion) {
+  ModelDocument& doc = window_->getDocument();
+  const std::string ik = getSharedPath("reference/leg39_ik/opensim_results/leg39_swing_ik.sto");
+  QString error;
+  ASSERT_TRUE(doc.loadMotion(QString::fromStdString(ik), &error)) << error.toStdString();
+  dialog_->getInitialStateSourceBox()->setCurrentIndex(
+      static_cast<int>(ForwardDynamicsDialog::InitialStateSource::LoadedMotion));
+  ASSERT_TRUE(dialog_->getMotionTimeBox()->isEnabled());
+  dialog_->getMotionTimeBox()->setValue(0.2);
+  EXPECT_EQ(dialog_->getInitialTimeBox()->value(), 0.2);  // the time range follows
+  dialog_->getFinalTimeBox()->setValue(0.22);
+  ASSERT_TRUE(clickRunAndWait(*dialog_)) << dialog_->getLastError().toStdString();
+  ASSERT_EQ(dialog_->getLastOutcome(), ToolOutcome::Succeeded)
+      << dialog_->getLastError().toStdString();
+  const ForwardResults& r = *dialog_->getResults();
+  // The motion's pose at 0.2 s, as the viewer shows it.
+  const Table motion = readStorage(ik);
+  SimTK::State expected = doc.getModel().getDefaultState();
+  setPoseFromMotion(doc.getModel(), motion, findMotionColumns(doc.getModel(), motion), 0.2,
+                    expected);
+  const double knee = expected.getQ()[doc.getModel().getCoordinateQIndex(
+      findCoordinate(doc.getModel(), "knee_angle_r"))];
+  std::printf("[ fd motion ] first row t = %.4f knee %.9f (motion at 0.2 s: %.9f)\n",
+              r.states.getTime(0), getFirstRowValue(r, kKnee), knee);
+  EXPECT_EQ(r.states.getTime(0), 0.2);
+  EXPECT_NEAR(getFirstRowValue(r, kKnee), knee, 1e-6);  // projection tolerance
+  EXPECT_NE(getFirstRowValue(r, "/jointset/knee_r/knee_angle_r/speed"), 0.0);
+  EXPECT_FALSE(findLastMessage(*window_->getMessages(), "Starting from the motion").isEmpty());
 }
 
 TEST_F(FDDialogTest, LongSimulationKeepsTheEventLoopRunningAndCancelStopsItQuickly) {

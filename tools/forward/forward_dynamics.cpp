@@ -112,14 +112,21 @@ ForwardResults run(const ForwardSettings& settings, Model& model, const Progress
   const StateLayout layout(model);
 
   Table statesFile;
-  const std::string statesPath = settings.resolvePath(settings.statesFile);
-  if (!statesPath.empty()) {
+  const Table* states = nullptr;
+  std::string statesPath;
+  if (settings.initialStates) {
+    statesPath = settings.initialStatesSource.empty() ? std::string("the initial states")
+                                                      : settings.initialStatesSource;
+    log::info("Starting from " + statesPath + ".");
+    states = settings.initialStates.get();
+  } else if (!settings.statesFile.empty()) {
+    statesPath = settings.resolvePath(settings.statesFile);
     log::info("Loading initial states from " + statesPath + ".");
     statesFile = readStorage(statesPath);
+    states = &statesFile;
   }
-  InitialState init =
-      makeInitialState(model, layout, statesPath.empty() ? nullptr : &statesFile, statesPath,
-                       settings.initialTime, settings.solveForEquilibriumForAuxiliaryStates);
+  InitialState init = makeInitialState(model, layout, states, statesPath, settings.initialTime,
+                                       settings.solveForEquilibriumForAuxiliaryStates);
   const double t0 = init.time;
   const double tf = settings.finalTime;
   if (!(tf >= t0))

@@ -4,8 +4,11 @@
 // a reporting interval, the dynamics formulation).
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "core/io/table.h"
 
 namespace kinesim {
 
@@ -75,6 +78,13 @@ struct ForwardSettings {
   double reportInterval = 0;
   // <formulation>independent|full</formulation>
   ForwardFormulation formulation = ForwardFormulation::Independent;
+
+  // Initial states given in memory instead of states_file (the GUI's current
+  // pose or a time of its loaded motion: pose_states.h); null to use the
+  // file. Not part of the XML and not compared by ==; initialStatesSource
+  // names them in messages ("the current pose").
+  std::shared_ptr<const Table> initialStates;
+  std::string initialStatesSource;
 
   // The file the settings were read from ("" if made in code: paths are then
   // relative to the working folder). Not part of the XML.
