@@ -14,6 +14,7 @@
 #include <QLineSeries>
 #include <QListWidget>
 #include <QPainter>
+#include <QPen>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QSplitter>
@@ -46,6 +47,8 @@ void PlotterWindow::buildUi() {
   chart_ = new QChart();
   chart_->legend()->setVisible(true);
   chart_->legend()->setAlignment(Qt::AlignBottom);
+  // Line markers drawn with each curve's pen, so dashed curves look dashed there.
+  chart_->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
   axisX_ = new QValueAxis(chart_);
   axisY_ = new QValueAxis(chart_);
   chart_->addAxis(axisX_, Qt::AlignBottom);
@@ -153,7 +156,29 @@ void PlotterWindow::addTable(const QString& name, const Table& table) {
   tables_[name] = table;
   refreshTableControls();
   tableCombo_->setCurrentText(name);
+  redrawCurvesOf(name);
   emit tablesChanged();
+}
+
+void PlotterWindow::redrawCurvesOf(const QString& tableName) {
+  const Table& table = tables_.at(tableName);
+  bool changed = false;
+  for (size_t i = 0; i < curves_.size(); ++i) {
+    const CurveSource& source = sources_[i];
+    if (source.table != tableName) continue;
+    // A column the new table lacks leaves its curve as it was.
+    if (source.xColumn != kTimeColumn && table.findColumnIndex(source.xColumn) < 0) continue;
+    if (table.findColumnIndex(source.yColumn) < 0) continue;
+    PlotCurve fresh = makeTableCurves(table, source.xColumn, {source.yColumn})[0];
+    fresh.name = curves_[i].name;
+    fresh.xLabel = curves_[i].xLabel;
+    curves_[i] = std::move(fresh);
+    setSeriesPoints(static_cast<int>(i));
+    changed = true;
+  }
+  if (!changed) return;
+  if (!chart_->isZoomed()) rescaleAxes();
+  emit curvesChanged();
 }
 
 bool PlotterWindow::loadTableFile(const QString& path, QString* error) {
@@ -210,7 +235,10 @@ int PlotterWindow::plotColumns(const QString& tableName, const QString& xColumn,
   for (const QString& y : yColumns) ys.push_back(y.toStdString());
   try {
     const std::vector<PlotCurve> curves = makeTableCurves(*t, xColumn.toStdString(), ys);
-    for (const PlotCurve& c : curves) addCurve(c);
+    for (size_t i = 0; i < curves.size(); ++i) {
+      addCurve(curves[i]);
+      sources_.back() = {tableName, xColumn.toStdString(), ys[i]};
+    }
     return static_cast<int>(curves.size());
   } catch (const std::exception& e) {
     if (error) *error = QString::fromStdString(e.what());
@@ -308,27 +336,51 @@ void PlotterWindow::onLoadFile() {
 
 // --- Curves -----------------------------------------------------------------
 
+QPen getCurvePen(int index) {
+  // Qt Charts' theme repeats its colours after five series, which makes the
+  // legend ambiguous for, e.g., all nine muscles. Ten distinct colours, then
+  // the same colours dashed, dotted and dash-dotted: 40 curves before a pen
+  // repeats.
+  static const QRgb kColours[] = {0x1f77b4, 0xff7f0e, 0x2ca02c, 0xd62728, 0x9467bd,
+                                  0x8c564b, 0xe377c2, 0x7f7f7f, 0xbcbd22, 0x17becf};
+  static const Qt::PenStyle kStyles[] = {Qt::SolidLine, Qt::DashLine, Qt::DotLine, Qt::DashDotLine};
+  const int colours = static_cast<int>(std::size(kColours));
+  const int styles = static_cast<int>(std::size(kStyles));
+  QPen pen(QColor(kColours[index % colours]));
+  pen.setWidthF(2.0);
+  pen.setStyle(kStyles[(index / colours) % styles]);
+  return pen;
+}
+
 void PlotterWindow::addCurve(const PlotCurve& curve) {
   auto* series = new QLineSeries();
   series->setName(QString::fromStdString(curve.name));
-  QList<QPointF> points;
-  points.reserve(static_cast<int>(curve.x.size()));
-  for (size_t i = 0; i < curve.x.size() && i < curve.y.size(); ++i)
-    points.append(QPointF(curve.x[i], curve.y[i]));
-  series->replace(points);
+  series->setPen(getCurvePen(static_cast<int>(series_.size())));
+  curves_.push_back(curve);
+  series_.push_back(series);
+  sources_.emplace_back();
+  setSeriesPoints(static_cast<int>(series_.size()) - 1);
   chart_->addSeries(series);
   series->attachAxis(axisX_);
   series->attachAxis(axisY_);
-  curves_.push_back(curve);
-  series_.push_back(series);
   rescaleAxes();
   emit curvesChanged();
+}
+
+void PlotterWindow::setSeriesPoints(int i) {
+  const PlotCurve& curve = curves_[i];
+  QList<QPointF> points;
+  points.reserve(static_cast<int>(curve.x.size()));
+  for (size_t k = 0; k < curve.x.size() && k < curve.y.size(); ++k)
+    points.append(QPointF(curve.x[k], curve.y[k]));
+  series_[i]->replace(points);
 }
 
 void PlotterWindow::clearCurves() {
   chart_->removeAllSeries();  // deletes them
   curves_.clear();
   series_.clear();
+  sources_.clear();
   rescaleAxes();
   emit curvesChanged();
 }

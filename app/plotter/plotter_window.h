@@ -14,6 +14,7 @@
 #pragma once
 
 #include <QMainWindow>
+#include <QPen>
 #include <QString>
 #include <QStringList>
 #include <map>
@@ -35,6 +36,10 @@ class QValueAxis;
 
 namespace kinesim {
 
+// The pen of the index-th curve: ten distinct colours, then the same
+// colours with other dash patterns (40 curves before one repeats).
+QPen getCurvePen(int index);
+
 class ModelDocument;
 class PlotChartView;
 
@@ -46,7 +51,9 @@ class PlotterWindow : public QMainWindow {
 
   // --- Tables --------------------------------------------------------------
   // Makes a table available to plot under `name` (replacing one of that
-  // name): a tool's result, a loaded motion, a file.
+  // name): a tool's result, a loaded motion, a file. Curves plotted from a
+  // table of that name are redrawn with the new numbers (a live IK re-solve,
+  // a re-simulation), keeping their place in the legend and the zoom.
   void addTable(const QString& name, const Table& table);
   // Reads a .sto/.mot file and adds it under its file name. On failure
   // `error` says why (file, line).
@@ -108,6 +115,8 @@ class PlotterWindow : public QMainWindow {
   void refreshColumnControls();
   void refreshModelControls();
   void rescaleAxes();
+  void redrawCurvesOf(const QString& tableName);
+  void setSeriesPoints(int i);
   void onAddColumnCurves();
   void onPlotMuscles();
   void onLoadFile();
@@ -118,6 +127,13 @@ class PlotterWindow : public QMainWindow {
   std::map<QString, Table> tables_;
   std::vector<PlotCurve> curves_;
   std::vector<QLineSeries*> series_;
+  // Where curve i came from (table "" for curves added directly): what
+  // addTable redraws when that table is replaced.
+  struct CurveSource {
+    QString table;
+    std::string xColumn, yColumn;
+  };
+  std::vector<CurveSource> sources_;
   ModelDocument* document_ = nullptr;
 
   QChart* chart_ = nullptr;

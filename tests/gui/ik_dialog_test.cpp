@@ -6,11 +6,13 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
+#include <QLineSeries>
 #include <QProgressBar>
 #include <QTableWidget>
 
 #include "app/dialogs/ik_dialog.h"
 #include "app/document/model_document.h"
+#include "app/plotter/plotter_window.h"
 #include "core/io/storage.h"
 #include "gui/tool_dialog_support.h"
 
@@ -137,6 +139,16 @@ TEST_F(IKDialogTest, UpdateWhileEditingResolvesAsAFreshRunWould) {
   ASSERT_TRUE(clickRunAndWait(*dialog_));
   ASSERT_EQ(dialog_->getLastOutcome(), ToolOutcome::Succeeded);
   const Table before = dialog_->getResults()->coordinates;
+  // The knee angle and the per-frame RMS error are plotted before the edit.
+  PlotterWindow* plotter = window_->getPlotter();
+  ASSERT_NE(plotter, nullptr);
+  const QString motionTable = plotter->getTableNames()
+                                  .filter(" marker errors")
+                                  .value(0)
+                                  .chopped(QString(" marker errors").size());
+  ASSERT_FALSE(motionTable.isEmpty()) << plotter->getTableNames().join(", ").toStdString();
+  ASSERT_EQ(plotter->plotColumns(motionTable, "time", {"knee_angle_r"}), 1);
+  ASSERT_EQ(plotter->plotColumns(motionTable + " marker errors", "time", {"marker_error_RMS"}), 1);
   dialog_->getLiveUpdateBox()->setChecked(true);
   setWeight("R.Heel", 1.0);  // the edit re-solves at once
   ASSERT_GE(dialog_->getLastLiveSolveMs(), 0);
@@ -149,6 +161,17 @@ TEST_F(IKDialogTest, UpdateWhileEditingResolvesAsAFreshRunWould) {
     changed = std::max(changed, std::abs(live.getValue(r, knee) - before.getValue(r, knee)));
   EXPECT_GT(changed, 1e-6);  // the heel now counts 100 times more
   EXPECT_EQ(window_->getDocument().getMotion()->getValue(0, knee), live.getValue(0, knee));
+  // The curves already plotted show the re-solved numbers, point for point.
+  const QList<QPointF> kneeCurve = plotter->getSeries(0)->points();
+  ASSERT_EQ(kneeCurve.size(), live.getNumRows());
+  for (int r = 0; r < live.getNumRows(); ++r)
+    EXPECT_EQ(kneeCurve[r].y(), live.getValue(r, knee)) << "row " << r;
+  const Table& errors = *plotter->findTable(motionTable + " marker errors");
+  const QList<QPointF> rmsCurve = plotter->getSeries(1)->points();
+  ASSERT_EQ(rmsCurve.size(), errors.getNumRows());
+  for (int r = 0; r < errors.getNumRows(); ++r)
+    EXPECT_EQ(rmsCurve[r].y(), errors.getValue(r, errors.findColumnIndex("marker_error_RMS")));
+  EXPECT_EQ(errors.getNumRows(), live.getNumRows());
   // Messages from the log reach the window through its event loop.
   EXPECT_TRUE(waitFor([&] {
     return !findLastMessage(*window_->getMessages(), "Update while editing: re-solved").isEmpty();

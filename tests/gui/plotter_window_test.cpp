@@ -150,6 +150,85 @@ Table makeRamp() {
   return t;
 }
 
+// Replacing a table (a live IK re-solve, a re-simulation) redraws the
+// curves plotted from it with the new numbers; curves of other tables and
+// the legend stay as they were.
+TEST_F(PlotterWindowTest, ReplacingATableRedrawsItsCurves) {
+  PlotterWindow w;
+  w.addTable("ramp", makeRamp());
+  w.addTable("other", makeRamp());
+  ASSERT_EQ(w.plotColumns("ramp", "time", {"up", "down"}), 2);
+  ASSERT_EQ(w.plotColumns("other", "up", {"down"}), 1);
+  Table changed({"up", "down"});
+  for (int i = 0; i <= 30; ++i) changed.appendRow(i * 0.02, {-0.3 * i, 5.0 + i});
+  int redraws = 0;
+  QObject::connect(&w, &PlotterWindow::curvesChanged, [&] { ++redraws; });
+  w.addTable("ramp", changed);
+  EXPECT_EQ(redraws, 1);
+  ASSERT_EQ(w.getCurves().size(), 3u);
+  expectSeriesHoldsTable(w.getSeries(0), changed, "time", "up");
+  expectSeriesHoldsTable(w.getSeries(1), changed, "time", "down");
+  expectSeriesHoldsTable(w.getSeries(2), makeRamp(), "up", "down");
+  EXPECT_EQ(w.getCurves()[0].y, changed.getColumn("up"));
+  EXPECT_EQ(w.getSeries(0)->name(), "up");
+  EXPECT_EQ(w.getSeries(2)->name(), "down");
+  // The axes follow the new numbers.
+  auto* axisY = qobject_cast<QValueAxis*>(w.getChart()->axes(Qt::Vertical)[0]);
+  EXPECT_LE(axisY->min(), -9.0);
+  EXPECT_GE(axisY->max(), 35.0);
+  // A table without a plotted column leaves that curve alone.
+  Table partial({"up"});
+  partial.appendRow(0, {7.0});
+  w.addTable("ramp", partial);
+  EXPECT_EQ(w.getCurves()[0].y, std::vector<double>{7.0});
+  EXPECT_EQ(w.getCurves()[1].y, changed.getColumn("down"));
+}
+
+// Qt Charts' theme repeats its colours from the sixth series; ours do not
+// before the 41st, and the exported PNG shows every colour in its legend.
+TEST_F(PlotterWindowTest, CurvesKeepDistinctPensAndThePngShowsTheLegend) {
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < i; ++j) {
+      const QPen a = getCurvePen(i), b = getCurvePen(j);
+      EXPECT_FALSE(a.color() == b.color() && a.style() == b.style()) << i << " " << j;
+    }
+  PlotterWindow w;
+  w.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  std::vector<std::string> labels;
+  for (int i = 0; i < 12; ++i) labels.push_back("c" + std::to_string(i));
+  Table t(labels);
+  for (int r = 0; r <= 10; ++r) {
+    std::vector<double> row;
+    for (int i = 0; i < 12; ++i) row.push_back(i + 0.05 * r);
+    t.appendRow(0.1 * r, row);
+  }
+  w.addTable("many", t);
+  QStringList ys;
+  for (const std::string& l : labels) ys << QString::fromStdString(l);
+  ASSERT_EQ(w.plotColumns("many", "time", ys), 12);
+  for (int i = 0; i < 12; ++i) EXPECT_EQ(w.getSeries(i)->pen(), getCurvePen(i)) << i;
+  QCoreApplication::processEvents();
+  const std::string dir = test::makeOutputDir("gui/plotter_legend");
+  const QString png = QString::fromStdString(dir + "/legend.png");
+  QString error;
+  ASSERT_TRUE(w.exportPng(png, &error)) << error.toStdString();
+  const QImage image(png);
+  ASSERT_FALSE(image.isNull());
+  // The legend is drawn below the plot area: each of the ten colours has
+  // pixels of exactly its value there (its marker), not only in the curves.
+  const QRectF plotArea = w.getChart()->plotArea();
+  const double scale = image.height() / w.getChartView()->sceneRect().height();
+  const int legendTop = static_cast<int>((plotArea.bottom() + 1) * scale);
+  for (int i = 0; i < 10; ++i) {
+    const QRgb colour = getCurvePen(i).color().rgb();
+    int found = 0;
+    for (int y = legendTop; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x) found += (image.pixel(x, y) | 0xff000000) == colour;
+    EXPECT_GT(found, 4) << "colour " << i << " not in the legend of " << png.toStdString();
+  }
+}
+
 TEST_F(PlotterWindowTest, CursorReadsTheNearestPoint) {
   PlotterWindow w;
   w.show();
