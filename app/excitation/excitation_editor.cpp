@@ -1,5 +1,6 @@
 #include "app/excitation/excitation_editor.h"
 
+#include <QAction>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -128,6 +129,11 @@ void ExcitationEditor::buildUi() {
   bar->addAction(tr("Save"), this, [this] { onSave(false); });
   bar->addAction(tr("Save As..."), this, [this] { onSave(true); });
   bar->addSeparator();
+  // What Simulate runs: a forward setup's model, initial states, times and
+  // integrator (its controls open too when none are open yet).
+  QAction* loadSetup =
+      bar->addAction(tr("Load Forward Setup..."), this, &ExcitationEditor::onLoadForwardSetup);
+  loadSetup->setObjectName("loadForwardSetupAction");
   simulateButton_ = new QPushButton(tr("Simulate"));
   simulateButton_->setObjectName("simulateButton");
   connect(simulateButton_, &QPushButton::clicked, this, [this] { simulate(); });
@@ -503,6 +509,17 @@ void ExcitationEditor::onOpen() {
   const QString path = QFileDialog::getOpenFileName(this, tr("Open Controls"), QString(),
                                                     tr("Controls (*.xml *.sto)"));
   if (!path.isEmpty()) openControlSet(path);
+}
+
+void ExcitationEditor::onLoadForwardSetup() {
+  const QString path = QFileDialog::getOpenFileName(this, tr("Load Forward Setup"), QString(),
+                                                    tr("Forward setup files (*.xml)"));
+  if (path.isEmpty()) return;
+  if (loadForwardSetup(path))
+    setStatus(tr("Forward setup %1: %2 to %3 s; Simulate runs it with these controls.")
+                  .arg(QFileInfo(path).fileName())
+                  .arg(settings_.initialTime)
+                  .arg(settings_.finalTime));
 }
 
 void ExcitationEditor::onSave(bool saveAs) {

@@ -10,6 +10,7 @@
 //   auto* editor = new ExcitationEditor(parentWidget);  // a top-level window
 //   editor->openControlSet("controls.xml", &error);     // or newControlSet(...)
 //   editor->loadForwardSetup("fd_setup.xml", &error);   // what Simulate runs
+//                                  // (the toolbar's Load Forward Setup...)
 //   connect(editor, &ExcitationEditor::simulationFinished, ...);
 //   editor->show();
 //
@@ -129,6 +130,7 @@ class ExcitationEditor : public QMainWindow {
   bool validNode(int control, int node) const;
   void onTableCellChanged(int row, int column);
   void onOpen();
+  void onLoadForwardSetup();
   void onSave(bool saveAs);
   void onNew();
 

@@ -4,7 +4,11 @@
 // running, and gives what the tool gives for the same controls.
 #include "app/excitation/excitation_editor.h"
 
+#include <QAction>
+#include <QApplication>
 #include <QCheckBox>
+#include <QFileDialog>
+#include <QLineEdit>
 #include <QListWidget>
 #include <QMouseEvent>
 #include <QTableWidget>
@@ -230,6 +234,48 @@ TEST_F(ExcitationEditorTest, SimulateRunsOnAWorkerAndMatchesTheTool) {
   std::printf("hip peak from the editor's run: %.2f deg (OpenSim 25.67)\n", peak);
   // OpenSim's figure, within the forward-dynamics tolerance (0.5 deg).
   EXPECT_NEAR(peak, 25.67, 0.5);
+}
+
+// The toolbar's "Load Forward Setup...": the file dialog a person sees,
+// answered with the psoas setup, gives the editor that setup and its
+// controls, ready to Simulate.
+TEST_F(ExcitationEditorTest, LoadForwardSetupFromTheToolbar) {
+  ExcitationEditor e;
+  e.show();
+  auto* action = e.findChild<QAction*>("loadForwardSetupAction");
+  ASSERT_NE(action, nullptr);
+  const QString setup = psoasPath("leg39_FD_locked_psoas_Setup.xml");
+  bool answered = false;
+  // The dialog is modal: answer it from the event loop it runs.
+  QTimer answer;
+  QObject::connect(&answer, &QTimer::timeout, [&] {
+    auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget());
+    if (!dialog) return;
+    answer.stop();
+    EXPECT_EQ(dialog->windowTitle(), "Load Forward Setup");
+    dialog->selectFile(setup);
+    static_cast<QDialog*>(dialog)->accept();  // QDialog::accept is public
+    answered = true;
+  });
+  answer.start(20);
+  action->trigger();
+  ASSERT_TRUE(answered);
+  ASSERT_TRUE(e.hasForwardSettings()) << e.getStatusText().toStdString();
+  EXPECT_EQ(e.getForwardSettings(), readForwardSettings(setup.toStdString()));
+  EXPECT_EQ(e.getControlSet().controls.size(), 9u);  // the setup's own controls
+  EXPECT_TRUE(e.getStatusText().contains("leg39_FD_locked_psoas_Setup.xml"))
+      << e.getStatusText().toStdString();
+  // A cancelled dialog changes nothing.
+  QTimer cancel;
+  QObject::connect(&cancel, &QTimer::timeout, [&] {
+    if (auto* dialog = qobject_cast<QFileDialog*>(QApplication::activeModalWidget())) {
+      cancel.stop();
+      dialog->reject();
+    }
+  });
+  cancel.start(20);
+  action->trigger();
+  EXPECT_EQ(e.getForwardSettings(), readForwardSettings(setup.toStdString()));
 }
 
 // With "Update while editing", each edit re-simulates; the result follows
