@@ -3,10 +3,13 @@
 #include <QBuffer>
 #include <QChart>
 #include <QComboBox>
+#include <QCoreApplication>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
+#include <QGraphicsLayout>
+#include <QGraphicsScene>
 #include <QHBoxLayout>
 #include <QImage>
 #include <QLabel>
@@ -46,7 +49,9 @@ PlotterWindow::~PlotterWindow() = default;
 void PlotterWindow::buildUi() {
   chart_ = new QChart();
   chart_->legend()->setVisible(true);
-  chart_->legend()->setAlignment(Qt::AlignBottom);
+  // On the right, one entry per line: a row at the bottom hides the whole
+  // legend once the names do not fit across the plot (six long names do).
+  chart_->legend()->setAlignment(Qt::AlignRight);
   // Line markers drawn with each curve's pen, so dashed curves look dashed there.
   chart_->legend()->setMarkerShape(QLegend::MarkerShapeFromSeries);
   axisX_ = new QValueAxis(chart_);
@@ -433,7 +438,19 @@ bool writeBytes(const QString& path, const QByteArray& bytes, QString* error) {
 }
 }  // namespace
 
+void PlotterWindow::layOutForExport() {
+  // Qt Charts builds legend markers and lays the chart out from posted
+  // events: an export right after adding curves, before the event loop
+  // turns, would draw the legend empty.
+  QCoreApplication::sendPostedEvents(chart_);
+  QCoreApplication::sendPostedEvents(chart_->legend());
+  QCoreApplication::sendPostedEvents(view_->scene());
+  if (chart_->layout()) chart_->layout()->activate();
+  QCoreApplication::sendPostedEvents();
+}
+
 QImage PlotterWindow::renderImage() {
+  layOutForExport();
   const QSize size = view_->size().expandedTo(QSize(640, 480));
   QImage image(size, QImage::Format_ARGB32);
   image.fill(Qt::white);
@@ -455,6 +472,7 @@ bool PlotterWindow::exportPng(const QString& path, QString* error) {
 }
 
 bool PlotterWindow::exportSvg(const QString& path, QString* error) {
+  layOutForExport();
   const QSize size = view_->size().expandedTo(QSize(640, 480));
   QByteArray bytes;
   QBuffer buffer(&bytes);

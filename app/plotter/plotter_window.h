@@ -122,6 +122,7 @@ class PlotterWindow : public QMainWindow {
   void onLoadFile();
   void onExport(const QString& kind);
   void showError(const QString& message);
+  void layOutForExport();
   QImage renderImage();
 
   std::map<QString, Table> tables_;

@@ -195,8 +195,11 @@ TEST_F(PlotterWindowTest, CurvesKeepDistinctPensAndThePngShowsTheLegend) {
   PlotterWindow w;
   w.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&w));
+  // Long names, as the tutorial's forward figure has: a legend row at the
+  // bottom would not fit and Qt Charts would draw none of it.
   std::vector<std::string> labels;
-  for (int i = 0; i < 12; ++i) labels.push_back("c" + std::to_string(i));
+  for (int i = 0; i < 12; ++i)
+    labels.push_back("knee_c" + std::to_string(i) + "_psoas_r_early_bifemsh_r_late_tib_ant_r_0.3");
   Table t(labels);
   for (int r = 0; r <= 10; ++r) {
     std::vector<double> row;
@@ -208,23 +211,28 @@ TEST_F(PlotterWindowTest, CurvesKeepDistinctPensAndThePngShowsTheLegend) {
   for (const std::string& l : labels) ys << QString::fromStdString(l);
   ASSERT_EQ(w.plotColumns("many", "time", ys), 12);
   for (int i = 0; i < 12; ++i) EXPECT_EQ(w.getSeries(i)->pen(), getCurvePen(i)) << i;
-  QCoreApplication::processEvents();
+  // Exported at once, without returning to the event loop (as a script or
+  // the tutorial test does): the legend must be laid out all the same.
   const std::string dir = test::makeOutputDir("gui/plotter_legend");
   const QString png = QString::fromStdString(dir + "/legend.png");
   QString error;
   ASSERT_TRUE(w.exportPng(png, &error)) << error.toStdString();
   const QImage image(png);
   ASSERT_FALSE(image.isNull());
-  // The legend is drawn below the plot area: each of the ten colours has
-  // pixels of exactly its value there (its marker), not only in the curves.
-  const QRectF plotArea = w.getChart()->plotArea();
+  // The curves are clipped to the plot area, so a pixel of exactly a curve's
+  // colour outside it is the legend's marker: each of the ten colours has some.
   const double scale = image.height() / w.getChartView()->sceneRect().height();
-  const int legendTop = static_cast<int>((plotArea.bottom() + 1) * scale);
+  const QRectF plotArea = w.getChart()->plotArea();
+  const QRect plotPixels(static_cast<int>(plotArea.left() * scale) - 2,
+                         static_cast<int>(plotArea.top() * scale) - 2,
+                         static_cast<int>(plotArea.width() * scale) + 4,
+                         static_cast<int>(plotArea.height() * scale) + 4);
   for (int i = 0; i < 10; ++i) {
     const QRgb colour = getCurvePen(i).color().rgb();
     int found = 0;
-    for (int y = legendTop; y < image.height(); ++y)
-      for (int x = 0; x < image.width(); ++x) found += (image.pixel(x, y) | 0xff000000) == colour;
+    for (int y = 0; y < image.height(); ++y)
+      for (int x = 0; x < image.width(); ++x)
+        found += !plotPixels.contains(x, y) && (image.pixel(x, y) | 0xff000000) == colour;
     EXPECT_GT(found, 4) << "colour " << i << " not in the legend of " << png.toStdString();
   }
 }

@@ -11,6 +11,7 @@
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QTableWidget>
+#include <cmath>
 #include <cstdio>
 
 #include "app/dialogs/fd_dialog.h"
@@ -151,6 +152,7 @@ TEST_F(tutorial_id, KneeTorqueAtPeakFlexionWith6And12HzAndNoFilter) {
   EXPECT_TRUE(id->getExcludeMusclesBox()->isChecked());
   id->getOutputFolderEdit()->setText(QString::fromStdString(dir_));
 
+  std::vector<double> torques;  // 6 Hz, 12 Hz, no filter
   for (double cutoff : {6.0, 12.0, -1.0}) {
     id->getFilterBox()->setChecked(cutoff > 0);
     if (cutoff > 0) id->getCutoffBox()->setValue(cutoff);
@@ -176,6 +178,7 @@ TEST_F(tutorial_id, KneeTorqueAtPeakFlexionWith6And12HzAndNoFilter) {
     if (cutoff > 0) {
       EXPECT_LT(std::abs(torque), 25.0);
     }
+    torques.push_back(torque);
 
     InverseDynamicsSettings s = id->getSettings();
     ASSERT_FALSE(s.forcesToExclude.empty());
@@ -189,6 +192,32 @@ TEST_F(tutorial_id, KneeTorqueAtPeakFlexionWith6And12HzAndNoFilter) {
                 kFileRounding * std::max(1.0, std::abs(torque)));
     EXPECT_EQ(readFile(s.getGenForceOutputPath()), readFile(dir_ + "/" + file));
   }
+
+  // Compare cutoffs: one Run, the three knee moments overlaid in the
+  // plotter; at the peak frame each curve holds the value read above. The
+  // figure of docs/tutorial.md.
+  id->getCompareBox()->setChecked(true);
+  id->getCompareCutoffsEdit()->setText("6, 12, none");
+  id->getOutputFileEdit()->setText("id_compare.sto");
+  ASSERT_TRUE(clickRunAndWait(*id));
+  ASSERT_EQ(id->getLastOutcome(), ToolOutcome::Succeeded) << id->getLastError().toStdString();
+  PlotterWindow* plotter = window_->getPlotter();
+  ASSERT_NE(plotter, nullptr);
+  ASSERT_EQ(plotter->getNumCurves(), 3);
+  for (int i = 0; i < 3; ++i) {
+    const PlotCurve& c = plotter->getCurves()[i];
+    ASSERT_FALSE(c.x.empty());
+    size_t row = 0;
+    for (size_t k = 0; k < c.x.size(); ++k)
+      if (std::abs(c.x[k] - peak.time) < std::abs(c.x[row] - peak.time)) row = k;
+    std::printf("[ tutorial ] ID compare cutoffs: %s at t = %.4f s = %.6f N m\n", c.name.c_str(),
+                c.x[row], c.y[row]);
+    EXPECT_EQ(c.y[row], torques[i]) << c.name;
+  }
+  const QString png = QString::fromStdString(dir_ + "/tutorial_id_compare_cutoffs.png");
+  QString exportError;
+  EXPECT_TRUE(plotter->exportPng(png, &exportError)) << exportError.toStdString();
+  std::printf("[ tutorial ] ID figure: %s\n", png.toStdString().c_str());
 }
 
 TEST_F(tutorial_fd, EndOfSwingAnglesWithoutExcitation) {
