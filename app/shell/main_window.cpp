@@ -337,6 +337,9 @@ ExcitationEditor* MainWindow::openExcitationEditor() {
                 (document_->hasModel() ? error.toStdString() : std::string("no model is open")) +
                 ".");
           addForwardResultsToPlotter(QStringLiteral("excitation_editor"), statesDegrees, controls);
+          // Simulate plays the result; while edits re-simulate, a playing
+          // motion goes on playing (now the newest result).
+          if (!player_->isPlaying()) playFromStart();
         });
   }
   // Without a setup of its own, the editor simulates what the Forward
@@ -421,7 +424,14 @@ void MainWindow::connectDialogResults(ForwardDynamicsDialog* fd) {
       // The form changed since: the generic name.
     }
     addForwardResultsToPlotter(QString::fromStdString(name), r->statesDegrees, r->controls);
+    playFromStart();  // the dialog loaded the result motion into the viewer
   });
+}
+
+void MainWindow::playFromStart() {
+  if (!document_->hasMotion()) return;
+  player_->goToStart();
+  player_->play();
 }
 
 void MainWindow::addForwardResultsToPlotter(const QString& prefix, const Table& statesDegrees,

@@ -96,6 +96,8 @@ class MainWindow : public QMainWindow {
   void showAbout();
   // The plotter, made (hidden) if there is none yet.
   PlotterWindow* ensurePlotter();
+  // Plays the document's motion from its start (a forward result).
+  void playFromStart();
   void connectDialogResults(InverseKinematicsDialog* ik);
   void connectDialogResults(InverseDynamicsDialog* id);
   void connectDialogResults(ForwardDynamicsDialog* fd);

@@ -12,6 +12,7 @@
 
 #include "app/dialogs/fd_dialog.h"
 #include "app/document/model_document.h"
+#include "app/panels/motion_player.h"
 #include "core/io/storage.h"
 #include "core/kinematics/motion_pose.h"
 #include "gui/tool_dialog_support.h"
@@ -105,6 +106,11 @@ TEST_F(FDDialogTest, StartsFromTheCurrentPose) {
   EXPECT_EQ(getFirstRowValue(r, "/jointset/knee_r/knee_angle_r/speed"), 0.0);
   EXPECT_FALSE(
       findLastMessage(*window_->getMessages(), "Starting from the current pose").isEmpty());
+  // The result motion plays in the viewer.
+  ASSERT_TRUE(doc.hasMotion());
+  EXPECT_EQ(doc.getEndTime(), r.statesDegrees.getTime(r.statesDegrees.getNumRows() - 1));
+  EXPECT_TRUE(window_->getPlayer()->isPlaying());
+  EXPECT_TRUE(waitFor([&] { return doc.getTime() > doc.getStartTime(); }));
 }
 
 // "Start from: Loaded motion at time": the IK motion's pose at 0.2 s, with

@@ -17,6 +17,7 @@
 #include "app/dialogs/ik_dialog.h"
 #include "app/document/model_document.h"
 #include "app/excitation/excitation_editor.h"
+#include "app/panels/motion_player.h"
 #include "app/panels/motion_toolbar.h"
 #include "app/plotter/plotter_window.h"
 #include "app/viewer/model_view.h"
@@ -334,6 +335,10 @@ TEST_F(MainWindowTest, ExcitationEditorResultPlaysInTheViewer) {
   ASSERT_TRUE(editor->hasResults()) << editor->getStatusText().toStdString();
   ASSERT_TRUE(w->getDocument().hasMotion());
   EXPECT_TRUE(w->getDocument().getMotionName().startsWith("Excitation editor"));
+  // Simulate plays the result: the time moves on from the start.
+  EXPECT_TRUE(w->getPlayer()->isPlaying());
+  EXPECT_TRUE(
+      waitFor([&] { return w->getDocument().getTime() > w->getDocument().getStartTime(); }));
   const Table& result = editor->getLastResults().statesDegrees;
   const Table* motion = w->getDocument().getMotion();
   ASSERT_EQ(motion->getNumRows(), result.getNumRows());
