@@ -4,6 +4,7 @@
 // editing" re-solves at each edit with the same answer as a fresh run.
 #include <QCheckBox>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QLabel>
 #include <QLineEdit>
 #include <QLineSeries>
@@ -150,8 +151,12 @@ TEST_F(IKDialogTest, UpdateWhileEditingResolvesAsAFreshRunWould) {
   ASSERT_EQ(plotter->plotColumns(motionTable, "time", {"knee_angle_r"}), 1);
   ASSERT_EQ(plotter->plotColumns(motionTable + " marker errors", "time", {"marker_error_RMS"}), 1);
   dialog_->getLiveUpdateBox()->setChecked(true);
+  QElapsedTimer editClock;
+  editClock.start();
   setWeight("R.Heel", 1.0);  // the edit re-solves at once
+  const double editMs = static_cast<double>(editClock.nsecsElapsed()) / 1e6;
   ASSERT_GE(dialog_->getLastLiveSolveMs(), 0);
+  std::printf("[ live IK ] weight edit to motion and plotted curves updated: %.2f ms\n", editMs);
   const Table live = dialog_->getResults()->coordinates;
   std::printf("[ live IK ] re-solve of %d frames after one weight edit: %.2f ms\n",
               live.getNumRows(), dialog_->getLastLiveSolveMs());

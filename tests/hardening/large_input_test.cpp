@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <functional>
 #include <random>
 
@@ -31,9 +32,23 @@ namespace kinesim {
 namespace {
 
 constexpr off_t kFileBytes = off_t{1} << 30;
-// Refusing takes milliseconds; the bound leaves room for a loaded machine
-// and the sanitizer build.
-constexpr double kMaxSeconds = 2.0;
+// "At once" is shown by what the reader reads, not by wall-clock time: at
+// most the first MiBs a reader looks at (the text garbage is 2 MiB), never
+// the gigabyte. The time is printed for information.
+constexpr long long kMaxBytesRead = 16LL << 20;
+
+// Bytes this process has read so far (/proc/self/io's rchar: every read
+// system call, whatever the file).
+long long getBytesRead() {
+  std::FILE* f = std::fopen("/proc/self/io", "r");
+  if (!f) return -1;
+  char line[128];
+  long long value = -1;
+  while (std::fgets(line, sizeof line, f))
+    if (std::sscanf(line, "rchar: %lld", &value) == 1) break;
+  std::fclose(f);
+  return value;
+}
 
 // `prefix` bytes of garbage (binary, or printable text without line breaks),
 // then a hole up to 1 GiB.
@@ -50,17 +65,26 @@ std::string makeSparseFile(const std::string& name, size_t prefix, bool printabl
   return path;
 }
 
-// Runs the reader; returns its error message and the seconds it took.
-std::pair<std::string, double> timeRejection(const std::function<void()>& read) {
-  const auto start = std::chrono::steady_clock::now();
+struct Rejection {
   std::string message;
+  long long bytesRead = 0;
+  double seconds = 0;
+};
+
+// Runs the reader; returns its error message, the bytes it read and the
+// seconds it took.
+Rejection runRejection(const std::function<void()>& read) {
+  Rejection r;
+  const long long before = getBytesRead();
+  const auto start = std::chrono::steady_clock::now();
   try {
     read();
   } catch (const Error& e) {
-    message = e.what();
+    r.message = e.what();
   }
-  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return {message, s};
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.bytesRead = getBytesRead() - before;
+  return r;
 }
 
 struct Case {
@@ -74,15 +98,16 @@ void runCases(const std::vector<Case>& cases) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.file);
     const std::string path = makeSparseFile(c.file, c.printable ? (2 << 20) : 65536, c.printable);
-    const auto [message, seconds] = timeRejection([&] { c.read(path); });
-    EXPECT_NE(message.find(c.expected), std::string::npos) << message;
-    EXPECT_NE(message.find(c.file), std::string::npos) << message;
-    EXPECT_LT(seconds, kMaxSeconds) << message;
+    const Rejection r = runRejection([&] { c.read(path); });
+    EXPECT_NE(r.message.find(c.expected), std::string::npos) << r.message;
+    EXPECT_NE(r.message.find(c.file), std::string::npos) << r.message;
+    ASSERT_GE(r.bytesRead, 0) << "/proc/self/io is not readable";
+    EXPECT_LT(r.bytesRead, kMaxBytesRead) << r.message;
     ::testing::Test::RecordProperty(
-        std::string(c.file) + (c.printable ? "_text" : "_binary") + "_ms",
-        static_cast<int>(seconds * 1000));
-    std::printf("%-22s %-6s refused in %7.1f ms: %s\n", c.file, c.printable ? "text" : "binary",
-                seconds * 1000, message.c_str());
+        std::string(c.file) + (c.printable ? "_text" : "_binary") + "_bytes_read",
+        static_cast<int>(r.bytesRead));
+    std::printf("%-22s %-6s refused after reading %8lld bytes (%.1f ms): %s\n", c.file,
+                c.printable ? "text" : "binary", r.bytesRead, r.seconds * 1000, r.message.c_str());
   }
 }
 
@@ -131,9 +156,9 @@ TEST(LargeInput, IKSetupIsRefusedAtOnce) {
 
 // Devices and pipes never end: reading one must be refused, not attempted.
 TEST(LargeInput, DevicesAreRefused) {
-  const auto [message, seconds] = timeRejection([] { readTrc("/dev/zero"); });
-  EXPECT_NE(message.find("not a regular file"), std::string::npos) << message;
-  EXPECT_LT(seconds, kMaxSeconds);
+  const Rejection r = runRejection([] { readTrc("/dev/zero"); });
+  EXPECT_NE(r.message.find("not a regular file"), std::string::npos) << r.message;
+  EXPECT_LT(r.bytesRead, 4096) << r.message;  // not one block of the device
 }
 
 }  // namespace

@@ -5,7 +5,6 @@
 
 #include <SimTKmath.h>
 
-#include <chrono>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -126,14 +125,12 @@ TEST(GCVSpline, NegativeErrorVarianceSmoothsByCrossValidation) {
   EXPECT_GT(worstFromData, 1e-3);  // it does not pass through the noise
 }
 
-TEST(GCVSpline, FitsTheSampleCountsOfInverseDynamicsQuickly) {
+// The sample counts ID meets (a swing, a trial, a long trial); the time each
+// fit takes is measured by bench/io_bench (BM_GCVSplineFit).
+TEST(GCVSpline, FitsTheSampleCountsOfInverseDynamics) {
   for (int n : {28, 101, 1000}) {
     const Samples s = sampleQuintic(n, 0.0, 2.5);
-    const auto start = std::chrono::steady_clock::now();
     const FunctionPtr f = makeGCVSpline(3, n, s.x.data(), s.y.data());
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    EXPECT_LT(seconds, 1.0) << n;
     EXPECT_NEAR(f->calcValue(1.2345), quintic(1.2345), 1e-7) << n;
     EXPECT_NEAR(f->calcDerivative1(1.2345), quinticSlope(1.2345), 1e-5) << n;
   }

@@ -6,7 +6,6 @@
 #include <tinyxml2.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
@@ -245,9 +244,9 @@ TEST(MeshTest, DeeplyNestedXmlIsAnErrorNotACrash) {
   expectError(writeCase(dir, "deep.vtp", text), "malformed XML");
 }
 
-// The ten meshes of leg39 load in a few milliseconds (Simbody's ascii reader
-// takes most of it).
-TEST(MeshTest, Leg39MeshesLoadQuickly) {
+// The ten meshes of leg39 load, each with faces (their load time is
+// bench/io_bench's BM_LoadLeg39Meshes).
+TEST(MeshTest, Leg39MeshesAllLoad) {
   const std::string model = test::getSharedPath("opensim-models/Models/Leg39/leg39.osim");
   std::vector<std::string> paths;
   for (const char* name : {"sacrum.vtp", "pelvis.vtp", "l_pelvis.vtp", "femur_r.vtp", "tibia_r.vtp",
@@ -255,18 +254,13 @@ TEST(MeshTest, Leg39MeshesLoadQuickly) {
     paths.push_back(findMeshFile(name, model, {getGeometryDir()}));
     ASSERT_FALSE(paths.back().empty()) << name;
   }
-  double best = 1e9;
-  for (int run = 0; run < 5; ++run) {
-    const auto start = std::chrono::steady_clock::now();
-    int faces = 0;
-    for (const std::string& p : paths) faces += loadMesh(p).getNumFaces();
-    const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    std::cout << "[ info     ] leg39's 10 meshes (" << faces << " faces): " << ms << " ms\n";
-    best = std::min(best, ms);
+  int faces = 0;
+  for (const std::string& p : paths) {
+    const int n = loadMesh(p).getNumFaces();
+    EXPECT_GT(n, 0) << p;
+    faces += n;
   }
-  // Generous for slow machines; the point is no pathological slowness.
-  EXPECT_LT(best, 100.0);
+  std::cout << "[ info     ] leg39's 10 meshes: " << faces << " faces\n";
 }
 
 }  // namespace

@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <clocale>
 #include <cmath>
 #include <cstdio>
@@ -608,7 +607,8 @@ TEST(StorageRobustnessTest, GarbageAndMutatedInput) {
     expectParsesOrThrowsError(s, "odd.sto");
 }
 
-TEST(StoragePerformanceTest, HundredThousandRowsReadAndWriteQuickly) {
+// Format and parse times of this table: bench/io_bench (BM_StorageRoundTrip).
+TEST(StorageLargeTableTest, HundredThousandRowsRoundTrip) {
   Table t;
   std::vector<std::string> labels;
   for (int c = 0; c < 46; ++c) labels.push_back("c" + std::to_string(c));
@@ -619,19 +619,14 @@ TEST(StoragePerformanceTest, HundredThousandRowsReadAndWriteQuickly) {
     for (int c = 0; c < 46; ++c) row[c] = std::sin(r * 0.001 + c);
     t.appendRow(r * 0.001, row);
   }
-  const auto t0 = std::chrono::steady_clock::now();
   StorageWriteOptions options;
   options.precision = 16;
   const std::string text = formatStorage(t, options);
-  const auto t1 = std::chrono::steady_clock::now();
   const Table back = parseStorage(text, "big.sto");
-  const auto t2 = std::chrono::steady_clock::now();
   EXPECT_EQ(back.getNumRows(), 100000);
+  EXPECT_EQ(back.getLabels(), labels);
   EXPECT_NEAR(back.getValue(99999, 45), t.getValue(99999, 45), 1e-16);
-  const double write = std::chrono::duration<double>(t1 - t0).count();
-  const double read = std::chrono::duration<double>(t2 - t1).count();
-  std::printf("[ info ] 100000 x 47 storage: format %.3f s, parse %.3f s\n", write, read);
-  EXPECT_LT(write + read, 20.0);  // about 1.5 s here; generous for slow machines
+  EXPECT_NEAR(back.getValue(50000, 7), t.getValue(50000, 7), 1e-16);
 }
 
 TEST(StorageLocaleTest, ReadsAndWritesTheSameUnderADecimalCommaLocale) {

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <charconv>
-#include <chrono>
 #include <clocale>
 #include <cmath>
 #include <functional>
@@ -514,7 +513,8 @@ TEST(TrcRobustnessTest, GarbageAndMutatedInput) {
   expectParsesOrThrowsError(huge);
 }
 
-TEST(TrcPerformanceTest, HundredThousandFramesReadQuickly) {
+// The parse time of this file: bench/io_bench (BM_ParseTrc).
+TEST(TrcLargeFileTest, HundredThousandFramesRead) {
   // 100,000 frames of 41 markers (12.3 million numbers, about 100 MB of text).
   const int frames = 100000;
   const int markers = 41;
@@ -542,15 +542,11 @@ TEST(TrcPerformanceTest, HundredThousandFramesReadQuickly) {
     }
     text += '\n';
   }
-  const auto start = std::chrono::steady_clock::now();
   const MarkerData d = parseTrc(text, "big.trc");
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(d.getNumFrames(), frames);
+  EXPECT_EQ(d.getNumMarkers(), markers);
   EXPECT_NEAR(d.positions[frames - 1][markers - 1][2],
               (-500.0 + (99999 % 997) * 0.731 + 122 * 1.37) * 0.001, 1e-9);
-  std::printf("[ info ] parsed %d frames x %d markers in %.3f s\n", frames, markers, seconds);
-  EXPECT_LT(seconds, 10.0);  // about 1 s on a 2-core build machine; generous for CI
 }
 
 TEST(TrcLocaleTest, ReadsAndWritesTheSameUnderADecimalCommaLocale) {
