@@ -256,9 +256,22 @@ int PlotterWindow::plotColumns(const QString& tableName, const QString& xColumn,
 void PlotterWindow::setDocument(ModelDocument* document) {
   if (document_) disconnect(document_, nullptr, this, nullptr);
   document_ = document;
-  if (document_)
+  if (document_) {
     connect(document_, &ModelDocument::modelChanged, this, &PlotterWindow::refreshModelControls);
+    connect(document_, &ModelDocument::motionChanged, this, &PlotterWindow::addDocumentMotion);
+  }
   refreshModelControls();
+  addDocumentMotion();
+}
+
+// The motion the viewer plays (a file loaded with File > Load Motion, a
+// tool's result) is one of the tables to plot, under the viewer's name for it.
+void PlotterWindow::addDocumentMotion() {
+  if (!document_ || !document_->hasMotion()) return;
+  // The file name, as the main window names the tools' tables: a tool's
+  // result motion is then one table, not two.
+  const QString name = QFileInfo(document_->getMotionName()).fileName();
+  addTable(name.isEmpty() ? tr("Loaded motion") : name, *document_->getMotion());
 }
 
 void PlotterWindow::refreshModelControls() {

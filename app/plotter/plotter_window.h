@@ -69,8 +69,9 @@ class PlotterWindow : public QMainWindow {
 
   // --- Muscle quantities ---------------------------------------------------
   // The model (muscles, coordinates) and the base pose the muscle sweeps use
-  // come from this document; null detaches. The document must outlive the
-  // plotter or be detached first.
+  // come from this document, and the motion it plays is a table to plot
+  // (named as the viewer names it, replaced when another loads); null detaches. The document must
+  // outlive the plotter or be detached first.
   void setDocument(ModelDocument* document);
   // Sweeps with core's calcMuscleSweep from the document's current pose and
   // adds one curve per muscle and quantity ("<muscle>.<Quantity>", x the
@@ -114,6 +115,7 @@ class PlotterWindow : public QMainWindow {
   void refreshTableControls();
   void refreshColumnControls();
   void refreshModelControls();
+  void addDocumentMotion();
   void rescaleAxes();
   void redrawCurvesOf(const QString& tableName);
   void setSeriesPoints(int i);

@@ -150,6 +150,31 @@ Table makeRamp() {
   return t;
 }
 
+// The motion the viewer plays is a table of the plotter: loaded before or
+// after the plotter is attached, and replaced by the next one.
+TEST_F(PlotterWindowTest, TheViewersMotionIsATableToPlot) {
+  ModelDocument doc;
+  QString error;
+  ASSERT_TRUE(
+      doc.openModel(QString::fromStdString(test::getSourcePath("models/leg39/leg39.osim")), &error))
+      << error.toStdString();
+  const std::string ik =
+      test::getSharedPath("reference/leg39_ik/opensim_results/leg39_swing_ik.sto");
+  ASSERT_TRUE(doc.loadMotion(QString::fromStdString(ik), &error)) << error.toStdString();
+  PlotterWindow w;
+  w.setDocument(&doc);
+  const Table* t = w.findTable("leg39_swing_ik.sto");
+  ASSERT_NE(t, nullptr) << w.getTableNames().join(", ").toStdString();
+  ASSERT_EQ(w.plotColumns("leg39_swing_ik.sto", "time", {"knee_angle_r"}), 1);
+  expectSeriesHoldsTable(w.getSeries(0), readStorage(ik), "time", "knee_angle_r");
+  // Another motion under the same name (a re-solve) redraws the curve.
+  Table changed = readStorage(ik);
+  changed.updValue(0, changed.findColumnIndex("knee_angle_r")) = -12.5;
+  ASSERT_TRUE(doc.setMotion(changed, QString::fromStdString(ik), &error)) << error.toStdString();
+  EXPECT_EQ(w.getSeries(0)->at(0).y(), -12.5);
+  w.setDocument(nullptr);
+}
+
 // Replacing a table (a live IK re-solve, a re-simulation) redraws the
 // curves plotted from it with the new numbers; curves of other tables and
 // the legend stay as they were.
