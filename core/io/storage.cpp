@@ -520,8 +520,10 @@ void appendFixed(std::string& out, double v, int width, int precision) {
   out.append(buf, res.ptr);
 }
 
+// Labels are read back split at any blank (isSpace: vertical tabs and form
+// feeds too), so a label may hold none; other text may hold all but line breaks.
 void checkText(const std::string& what, const std::string& text, bool allowSpaces) {
-  if (text.find_first_of(allowSpaces ? "\r\n" : " \t\r\n") != std::string::npos)
+  if (text.find_first_of(allowSpaces ? "\r\n" : " \t\r\n\v\f") != std::string::npos)
     throw Error("cannot write the storage file: " + what + " " + quote(text) + " contains " +
                 (allowSpaces ? "a line break." : "a space, tab or line break."));
 }

@@ -305,6 +305,12 @@ TEST(StorageWriteTest, WritesAtomicallyAndReplacesAnExistingFile) {
 TEST(StorageWriteTest, RejectsTablesItCouldNotReadBack) {
   Table t({"has space"});
   EXPECT_CONTAINS(getErrorMessage([&] { formatStorage(t); }), "'has space' contains a space");
+  // A vertical tab or form feed splits a label when read back too (found by
+  // fuzzing: fuzz/regressions/storage/label_with_vertical_tabs.sto, a table-
+  // format file whose tab-separated labels held them).
+  for (const char* label : {"a\vb", "a\fb"})
+    EXPECT_CONTAINS(getErrorMessage([&] { formatStorage(Table({label})); }), "contains a space")
+        << label;
   Table d({"a"});
   d.setDescription({"endheader"});
   EXPECT_CONTAINS(getErrorMessage([&] { formatStorage(d); }), "would end the header");
