@@ -88,6 +88,12 @@ void checkObjVertex(const std::string& path, int lineNo, const std::string& rest
     double value = 0;
     const char* first = token.c_str() + (token[0] == '+' ? 1 : 0);
     const char* last = token.c_str() + token.size();
+    // One sign only: from_chars would read "+-0" after the '+' we skip, but
+    // Simbody's stream does not (and then overflows its buffer; fuzzing).
+    if (first != token.c_str() && first != last && (*first == '-' || *first == '+'))
+      throwError(path, lineNo,
+                 "vertex coordinate " + quoteForMessage(token) +
+                     " is not a number (two signs); every vertex needs three numbers, x y z.");
     const auto [end, ec] = std::from_chars(first, last, value);
     if (ec == std::errc::result_out_of_range)
       throwError(

@@ -178,20 +178,21 @@ void VtpReader::readRootAttributes(const XMLElement* root) {
   const char* type = root->Attribute("type");
   if (!type) fail(root, "has no type attribute; expected type=\"PolyData\".");
   if (std::strcmp(type, "PolyData") != 0) {
-    fail(root, std::string("holds VTK data of type '") + type +
-                   "'; only PolyData (.vtp) can be loaded as a mesh.");
+    fail(root, "holds VTK data of type " + quoteForMessage(type) +
+                   "; only PolyData (.vtp) can be loaded as a mesh.");
   }
   const char* order = root->Attribute("byte_order");
   if (order && std::strcmp(order, "BigEndian") == 0) {
     layout_.bigEndian = true;
   } else if (order && std::strcmp(order, "LittleEndian") != 0) {
-    fail(root, std::string("has byte_order='") + order + "'; expected LittleEndian or BigEndian.");
+    fail(root,
+         "has byte_order=" + quoteForMessage(order) + "; expected LittleEndian or BigEndian.");
   }
   const char* header = root->Attribute("header_type");
   if (header && std::strcmp(header, "UInt64") == 0) {
     layout_.headerWordSize = 8;
   } else if (header && std::strcmp(header, "UInt32") != 0) {
-    fail(root, std::string("has header_type='") + header + "'; expected UInt32 or UInt64.");
+    fail(root, "has header_type=" + quoteForMessage(header) + "; expected UInt32 or UInt64.");
   }
   // Ascii arrays are never compressed: an unknown compressor only matters
   // once a binary array is read.
@@ -236,8 +237,8 @@ ArrayRef VtpReader::describeArray(const XMLElement* e) const {
     if (std::strcmp(t.name, type) == 0) a.type = &t;
   }
   if (!a.type) {
-    fail(e, std::string("has type '") + type +
-                "'; expected one of Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64, "
+    fail(e, "has type " + quoteForMessage(type) +
+                "; expected one of Int8, UInt8, Int16, UInt16, Int32, UInt32, Int64, UInt64, "
                 "Float32, Float64.");
   }
   const char* format = e->Attribute("format");
@@ -249,7 +250,7 @@ ArrayRef VtpReader::describeArray(const XMLElement* e) const {
   } else if (std::strcmp(format, "appended") == 0) {
     a.format = Format::Appended;
   } else {
-    fail(e, std::string("has format '") + format + "'; expected ascii, binary or appended.");
+    fail(e, "has format " + quoteForMessage(format) + "; expected ascii, binary or appended.");
   }
   if (const char* n = e->Attribute("NumberOfComponents")) {
     int64_t c = 0;
@@ -286,8 +287,8 @@ bool VtpReader::isPlainAscii(const XMLElement* polys, const ArrayRef& points) co
 // The uncompressed bytes of a binary or appended array.
 std::string VtpReader::getBytes(const ArrayRef& a) const {
   if (!compressor_.empty() && !layout_.zlib) {
-    fail(doc_.getRoot(), "uses the compressor '" + compressor_ +
-                             "'; only vtkZLibDataCompressor (zlib) is supported. Save the file "
+    fail(doc_.getRoot(), "uses the compressor " + quoteForMessage(compressor_) +
+                             "; only vtkZLibDataCompressor (zlib) is supported. Save the file "
                              "uncompressed or with zlib.");
   }
   // Find the stored text or bytes first: those checks name the problem

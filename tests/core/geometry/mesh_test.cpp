@@ -204,6 +204,20 @@ TEST(MeshTest, ObjFaceEntriesMustBeIndices) {
   EXPECT_EQ(loadMesh(writeCase(dir, "relative.obj", v + "f -3 -2 -1\n")).getFaceVertex(0, 2), 2);
 }
 
+// Found by fuzzing (fuzz/regressions/obj/vertex_with_two_signs.obj): "+-0"
+// read as -0 by a check that skipped the '+', but Simbody's reader fails on
+// it and overflows its message buffer with the long line that follows.
+TEST(MeshTest, ObjVertexCoordinatesHaveOneSign) {
+  const std::string dir = test::makeOutputDir("mesh_test_obj_signs");
+  const std::string faces = "v 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  for (const char* bad : {"+-0", "++1", "+", "-+2"})
+    expectError(
+        writeCase(dir, "signs.obj",
+                  std::string("v 0 0 ") + bad + "\t" + std::string(2000, 'x') + "\n" + faces),
+        "vertex coordinate '" + std::string(bad) + "' is not a number");
+  EXPECT_EQ(loadMesh(writeCase(dir, "one_sign.obj", "v +0.5 -0 +1e-3\n" + faces)).getNumFaces(), 1);
+}
+
 TEST(MeshTest, IndicesOutOfRange) {
   const std::string dir = test::makeOutputDir("mesh_test_range");
   const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";

@@ -131,6 +131,13 @@ TEST(VtpReaderTest, CompressorIsIgnoredForAsciiArrays) {
                                          "vtkZLibDataCompressor", "vtkLZ4DataCompressor");
   expectError(writeCase(dir, "lz4.vtp", binary),
               "uses the compressor 'vtkLZ4DataCompressor'; only vtkZLibDataCompressor");
+  // A long garbage compressor name is cut in the message (found by fuzzing:
+  // fuzz/regressions/vtp/long_compressor_name.vtp echoed 19 KB of it).
+  const std::string longName = replaceOnce(test::readFile(getFixture("femur_r_zlib.vtp")),
+                                           "vtkZLibDataCompressor", std::string(5000, 'c'));
+  const std::string message = getLoadError(writeCase(dir, "long.vtp", longName));
+  EXPECT_NE(message.find("uses the compressor 'cccc"), std::string::npos) << message;
+  EXPECT_LT(message.size(), 400u) << message;
 }
 
 // --- Small binary files built here, for errors the fixtures do not show. ---
