@@ -4,7 +4,6 @@
 // what these produce; this measures how long it takes.)
 #include <benchmark/benchmark.h>
 
-#include <charconv>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -13,38 +12,12 @@
 #include "core/geometry/mesh.h"
 #include "core/io/storage.h"
 #include "core/io/trc.h"
+#include "tests/support/synthetic_trc.h"
 
 namespace {
 
-// 100,000 frames of 41 markers in millimetres (about 100 MB of text).
-std::string makeTrcText(int frames, int markers) {
-  std::string text =
-      "PathFileType\t4\t(X/Y/Z)\tbig.trc\n"
-      "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\t"
-      "OrigDataStartFrame\tOrigNumFrames\n1000\t1000\t" +
-      std::to_string(frames) + "\t" + std::to_string(markers) + "\tmm\t1000\t1\t" +
-      std::to_string(frames) + "\nFrame#\tTime";
-  for (int m = 0; m < markers; ++m) text += "\tM" + std::to_string(m) + "\t\t";
-  text += "\n\t";
-  for (int m = 1; m <= markers; ++m)
-    text += "\tX" + std::to_string(m) + "\tY" + std::to_string(m) + "\tZ" + std::to_string(m);
-  text += "\n\n";
-  char buf[64];
-  for (int f = 0; f < frames; ++f) {
-    text += std::to_string(f + 1) + "\t" + std::to_string(f * 0.001);
-    for (int m = 0; m < markers * 3; ++m) {
-      buf[0] = '\t';
-      const double v = -500.0 + (f % 997) * 0.731 + m * 1.37;
-      const auto res = std::to_chars(buf + 1, buf + sizeof(buf), v, std::chars_format::fixed, 7);
-      text.append(buf, res.ptr);
-    }
-    text += '\n';
-  }
-  return text;
-}
-
 void BM_ParseTrc(benchmark::State& st) {
-  const std::string text = makeTrcText(100000, 41);
+  const std::string text = kinesim::test::makeSyntheticTrcText(100000, 41);
   for (auto _ : st) benchmark::DoNotOptimize(kinesim::parseTrc(text, "big.trc").getNumFrames());
   st.counters["MB"] = static_cast<double>(text.size()) / 1e6;
 }

@@ -4,13 +4,13 @@
 
 #include <gtest/gtest.h>
 
-#include <charconv>
 #include <clocale>
 #include <cmath>
 #include <functional>
 #include <random>
 
 #include "core/error.h"
+#include "support/synthetic_trc.h"
 #include "support/test_paths.h"
 
 namespace kinesim {
@@ -518,35 +518,12 @@ TEST(TrcLargeFileTest, HundredThousandFramesRead) {
   // 100,000 frames of 41 markers (12.3 million numbers, about 100 MB of text).
   const int frames = 100000;
   const int markers = 41;
-  std::string text =
-      "PathFileType\t4\t(X/Y/Z)\tbig.trc\n"
-      "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\t"
-      "OrigDataStartFrame\tOrigNumFrames\n"
-      "1000\t1000\t" +
-      std::to_string(frames) + "\t" + std::to_string(markers) + "\tmm\t1000\t1\t" +
-      std::to_string(frames) + "\nFrame#\tTime";
-  for (int m = 0; m < markers; ++m) text += "\tM" + std::to_string(m) + "\t\t";
-  text += "\n\t";
-  for (int m = 1; m <= markers; ++m)
-    text += "\tX" + std::to_string(m) + "\tY" + std::to_string(m) + "\tZ" + std::to_string(m);
-  text += "\n\n";
-  text.reserve(text.size() + static_cast<size_t>(frames) * markers * 3 * 13);
-  char buf[64];
-  for (int f = 0; f < frames; ++f) {
-    text += std::to_string(f + 1) + "\t" + std::to_string(f * 0.001);
-    for (int m = 0; m < markers * 3; ++m) {
-      buf[0] = '\t';
-      const double v = -500.0 + (f % 997) * 0.731 + m * 1.37;
-      const auto res = std::to_chars(buf + 1, buf + sizeof(buf), v, std::chars_format::fixed, 7);
-      text.append(buf, res.ptr);
-    }
-    text += '\n';
-  }
+  const std::string text = test::makeSyntheticTrcText(frames, markers);
   const MarkerData d = parseTrc(text, "big.trc");
   EXPECT_EQ(d.getNumFrames(), frames);
   EXPECT_EQ(d.getNumMarkers(), markers);
   EXPECT_NEAR(d.positions[frames - 1][markers - 1][2],
-              (-500.0 + (99999 % 997) * 0.731 + 122 * 1.37) * 0.001, 1e-9);
+              test::getSyntheticTrcValue(frames - 1, 3 * markers - 1) * 0.001, 1e-9);
 }
 
 TEST(TrcLocaleTest, ReadsAndWritesTheSameUnderADecimalCommaLocale) {
