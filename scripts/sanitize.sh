@@ -4,15 +4,17 @@
 # under them. Any report fails the run: ASan aborts on its first error, UBSan
 # is built with -fno-sanitize-recover, and leaks fail at exit.
 #   scripts/sanitize.sh [CTEST ARGS...]
-# What it covers (docs/hardening.md): every suite except the GUI (not built:
-# KINESIM_SANITIZE_APP=ON adds it) and the tests in KINESIM_SANITIZE_EXCLUDE
-# (a ctest -E regex; by default the long whole-run tests whose sanitized
-# time would not fit CI's budget and whose code the other tests cover).
+# What it covers (docs/hardening.md): every suite, GUI included, except the
+# tests in KINESIM_SANITIZE_EXCLUDE (a ctest -E regex; by default the
+# 100,000-frame IK test, whose sanitized time would not fit CI's budget and
+# whose code the other tests cover, and the Xvfb render tests, where X's
+# uninstrumented libxkbcommon reads past a buffer of its own as Qt connects).
+# KINESIM_SANITIZE_APP=OFF leaves the GUI out.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build="${KINESIM_ASAN_DIR:-$here/build-asan}"
-app=${KINESIM_SANITIZE_APP:-OFF}
-exclude=${KINESIM_SANITIZE_EXCLUDE-"HundredThousandFrame"}
+app=${KINESIM_SANITIZE_APP:-ON}
+exclude=${KINESIM_SANITIZE_EXCLUDE-"HundredThousandFrame|render_tests"}
 
 cmake -S "$here" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DKINESIM_SANITIZE=ON \
   -DKINESIM_BUILD_APP="$app" -DKINESIM_BUILD_BENCH=OFF >/dev/null

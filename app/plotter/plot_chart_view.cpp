@@ -9,7 +9,7 @@
 
 namespace kinesim {
 
-PlotChartView::PlotChartView(QWidget* parent) : QChartView(parent) {
+PlotChartView::PlotChartView(QChart* chart, QWidget* parent) : QChartView(chart, parent) {
   setRubberBand(QChartView::RectangleRubberBand);
   setRenderHint(QPainter::Antialiasing);
   setMouseTracking(true);

@@ -13,7 +13,9 @@ namespace kinesim {
 class PlotChartView : public QChartView {
   Q_OBJECT
  public:
-  explicit PlotChartView(QWidget* parent = nullptr);
+  // The view owns `chart` (given here: QChartView's own default chart would
+  // be released, not deleted, by a later setChart, and leak).
+  explicit PlotChartView(QChart* chart, QWidget* parent = nullptr);
 
   // The data point nearest `pixel` (in this widget's coordinates) over every
   // visible curve, measured on screen. false if there is none.

@@ -58,8 +58,7 @@ void PlotterWindow::buildUi() {
   axisY_ = new QValueAxis(chart_);
   chart_->addAxis(axisX_, Qt::AlignBottom);
   chart_->addAxis(axisY_, Qt::AlignLeft);
-  view_ = new PlotChartView();
-  view_->setChart(chart_);  // the view owns the chart
+  view_ = new PlotChartView(chart_);  // the view owns the chart
   view_->setObjectName("plotChart");
   connect(view_, &PlotChartView::cursorMoved, this,
           [this](const QString& series, double x, double y) {

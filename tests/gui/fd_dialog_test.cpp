@@ -95,6 +95,10 @@ TEST_F(FDDialogTest, StartsFromTheCurrentPose) {
       static_cast<int>(ForwardDynamicsDialog::InitialStateSource::CurrentPose));
   EXPECT_FALSE(dialog_->getStatesFileEdit()->isEnabled());
   dialog_->getFinalTimeBox()->setValue(dialog_->getInitialTimeBox()->value() + 0.02);
+  // Playback of a 0.02 s motion may end before the test looks: count starts.
+  int playbackStarts = 0;
+  QObject::connect(window_->getPlayer(), &MotionPlayer::playingChanged,
+                   [&](bool playing) { playbackStarts += playing; });
   ASSERT_TRUE(clickRunAndWait(*dialog_)) << dialog_->getLastError().toStdString();
   ASSERT_EQ(dialog_->getLastOutcome(), ToolOutcome::Succeeded)
       << dialog_->getLastError().toStdString();
@@ -109,7 +113,7 @@ TEST_F(FDDialogTest, StartsFromTheCurrentPose) {
   // The result motion plays in the viewer.
   ASSERT_TRUE(doc.hasMotion());
   EXPECT_EQ(doc.getEndTime(), r.statesDegrees.getTime(r.statesDegrees.getNumRows() - 1));
-  EXPECT_TRUE(window_->getPlayer()->isPlaying());
+  EXPECT_EQ(playbackStarts, 1);
   EXPECT_TRUE(waitFor([&] { return doc.getTime() > doc.getStartTime(); }));
 }
 

@@ -330,13 +330,16 @@ TEST_F(MainWindowTest, ExcitationEditorResultPlaysInTheViewer) {
   s.resultsDirectory = makeOutputDir("gui/main_window_excitation_editor");
   editor->setForwardSettings(s);
   EXPECT_FALSE(w->getDocument().hasMotion());
+  int playbackStarts = 0;  // a short motion may have ended when the test looks
+  QObject::connect(w->getPlayer(), &MotionPlayer::playingChanged,
+                   [&](bool playing) { playbackStarts += playing; });
   ASSERT_TRUE(editor->simulate());
   ASSERT_TRUE(waitFor([&] { return !editor->isSimulating(); }, 300000));
   ASSERT_TRUE(editor->hasResults()) << editor->getStatusText().toStdString();
   ASSERT_TRUE(w->getDocument().hasMotion());
   EXPECT_TRUE(w->getDocument().getMotionName().startsWith("Excitation editor"));
   // Simulate plays the result: the time moves on from the start.
-  EXPECT_TRUE(w->getPlayer()->isPlaying());
+  EXPECT_EQ(playbackStarts, 1);
   EXPECT_TRUE(
       waitFor([&] { return w->getDocument().getTime() > w->getDocument().getStartTime(); }));
   const Table& result = editor->getLastResults().statesDegrees;
