@@ -71,14 +71,6 @@ TEST_F(FDDialogTest, FinalTimeBeforeInitialTimeIsRefused) {
       << dialog_->getLastError().toStdString();
 }
 
-// The coordinate's index in the open model.
-int findCoordinate(const Model& model, const std::string& name) {
-  for (int c = 0; c < model.getNumCoordinates(); ++c)
-    if (model.getDescription().coordinates[c].name == name) return c;
-  ADD_FAILURE() << "no coordinate " << name;
-  return 0;
-}
-
 double getFirstRowValue(const ForwardResults& r, const std::string& path) {
   return r.states.getValue(0, r.states.findColumnIndex(path));
 }
@@ -89,8 +81,10 @@ const std::string kHip = "/jointset/hip_r/hip_angle_r/value";
 // "Start from: Current pose": the pose set in the Coordinates panel, at rest.
 TEST_F(FDDialogTest, StartsFromTheCurrentPose) {
   ModelDocument& doc = window_->getDocument();
-  ASSERT_TRUE(doc.setCoordinateValue(findCoordinate(doc.getModel(), "knee_angle_r"), -0.8));
-  ASSERT_TRUE(doc.setCoordinateValue(findCoordinate(doc.getModel(), "hip_angle_r"), 0.35));
+  ASSERT_TRUE(
+      doc.setCoordinateValue(doc.getModel().getDescription().findCoordinate("knee_angle_r"), -0.8));
+  ASSERT_TRUE(
+      doc.setCoordinateValue(doc.getModel().getDescription().findCoordinate("hip_angle_r"), 0.35));
   dialog_->getInitialStateSourceBox()->setCurrentIndex(
       static_cast<int>(ForwardDynamicsDialog::InitialStateSource::CurrentPose));
   EXPECT_FALSE(dialog_->getStatesFileEdit()->isEnabled());
@@ -140,7 +134,7 @@ TEST_F(FDDialogTest, StartsFromATimeOfTheLoadedMotion) {
   setPoseFromMotion(doc.getModel(), motion, findMotionColumns(doc.getModel(), motion), 0.2,
                     expected);
   const double knee = expected.getQ()[doc.getModel().getCoordinateQIndex(
-      findCoordinate(doc.getModel(), "knee_angle_r"))];
+      doc.getModel().getDescription().findCoordinate("knee_angle_r"))];
   std::printf("[ fd motion ] first row t = %.4f knee %.9f (motion at 0.2 s: %.9f)\n",
               r.states.getTime(0), getFirstRowValue(r, kKnee), knee);
   EXPECT_EQ(r.states.getTime(0), 0.2);

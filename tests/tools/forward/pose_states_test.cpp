@@ -21,17 +21,11 @@ const std::string kHip = "/jointset/hip_r/hip_angle_r/value";
 const std::string kKnee = "/jointset/knee_r/knee_angle_r/value";
 const std::string kKneeSpeed = "/jointset/knee_r/knee_angle_r/speed";
 
-int findCoordinate(const Model& model, const std::string& name) {
-  for (int c = 0; c < model.getNumCoordinates(); ++c)
-    if (model.getDescription().coordinates[c].name == name) return c;
-  ADD_FAILURE() << "no coordinate " << name;
-  return 0;
-}
-
 TEST(PoseStates, APoseGivesItsValuesAndSpeedsInRadians) {
   const auto model = test::loadLockedLeg39();
   SimTK::State s = model->getDefaultState();
-  const int knee = findCoordinate(*model, "knee_angle_r");
+  const int knee = model->getDescription().findCoordinate("knee_angle_r");
+  ASSERT_GE(knee, 0);
   s.updQ()[model->getCoordinateQIndex(knee)] = -0.7;
   s.updU()[model->getCoordinateUIndex(knee)] = 1.5;
   const Table t = makeStatesTableFromPose(*model, s, 0.125);
