@@ -454,11 +454,8 @@ void PlotterWindow::layOutForExport() {
   // Qt Charts builds legend markers and lays the chart out from posted
   // events: an export right after adding curves, before the event loop
   // turns, would draw the legend empty.
-  QCoreApplication::sendPostedEvents(chart_);
-  QCoreApplication::sendPostedEvents(chart_->legend());
-  QCoreApplication::sendPostedEvents(view_->scene());
-  if (chart_->layout()) chart_->layout()->activate();
   QCoreApplication::sendPostedEvents();
+  if (chart_->layout()) chart_->layout()->activate();
 }
 
 QImage PlotterWindow::renderImage() {
