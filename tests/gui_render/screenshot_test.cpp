@@ -1,6 +1,6 @@
 // renderModelToImage (app/viewer/screenshot.h) and the offscreen renderer
 // behind it: a picture of leg39 with no window shown, bones where the
-// femur and tibia project. Saves <build>/test_outputs/gui_render/screenshot/.
+// femur and tibia project. Saves <build>/test_outputs/gui_render/screenshot/<Suite.Test>/.
 #include <gtest/gtest.h>
 #include <QWindow>
 #include <cmath>

@@ -1,5 +1,8 @@
 #include "support/test_paths.h"
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -17,9 +20,19 @@ std::string getSharedPath(const std::string& relative) {
   return std::string(KINESIM_SHARED_DIR) + "/" + relative;
 }
 
+// ctest runs every test in a process of its own, two at a time, and several
+// tests of one fixture ask for the same name: the folder is made per test
+// (<name>/<Suite.Test>) so that one test's remove_all cannot delete the
+// files another is reading. Outside a test (SetUpTestSuite) it is <name>
+// itself, for suites that run in one process (the render tests).
 std::string makeOutputDir(const std::string& name) {
-  const std::filesystem::path dir =
-      std::filesystem::path(KINESIM_BINARY_DIR) / "test_outputs" / name;
+  std::filesystem::path dir = std::filesystem::path(KINESIM_BINARY_DIR) / "test_outputs" / name;
+  const ::testing::TestInfo* test = ::testing::UnitTest::GetInstance()->current_test_info();
+  if (test) {
+    std::string leaf = std::string(test->test_suite_name()) + "." + test->name();
+    std::replace(leaf.begin(), leaf.end(), '/', '_');  // parameterized names
+    dir /= leaf;
+  }
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

@@ -11,7 +11,8 @@ namespace kinesim::test {
 
 std::string getSourcePath(const std::string& relative);  // under the project
 std::string getSharedPath(const std::string& relative);  // under ../shared
-// A fresh, empty folder under the build tree for this test's outputs.
+// A fresh, empty folder under the build tree for this test's outputs:
+// <build>/test_outputs/<name>/<Suite.Test> (<name> outside a test).
 std::string makeOutputDir(const std::string& name);
 std::string readFile(const std::string& path);
 void writeFile(const std::string& path, const std::string& content);
