@@ -1,7 +1,6 @@
 #include "app/dialogs/form_widgets.h"
 
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -10,6 +9,8 @@
 #include <QPushButton>
 #include <string>
 
+#include "app/common/file_chooser.h"
+
 namespace kinesim {
 
 QLineEdit* addFileRow(QFormLayout* form, const QString& label, const char* name, QWidget* parent,
@@ -17,6 +18,7 @@ QLineEdit* addFileRow(QFormLayout* form, const QString& label, const char* name,
   auto* edit = new QLineEdit;
   edit->setObjectName(name);
   auto* browse = new QPushButton(QObject::tr("Browse..."));
+  browse->setObjectName(QLatin1String(name) + "Browse");
   auto* row = new QHBoxLayout;
   row->addWidget(edit, 1);
   row->addWidget(browse);
@@ -27,13 +29,13 @@ QLineEdit* addFileRow(QFormLayout* form, const QString& label, const char* name,
     QString path;
     switch (kind) {
       case BrowseKind::OpenFile:
-        path = QFileDialog::getOpenFileName(parent, label, start, filter);
+        path = chooseOpenFile(parent, label, start, filter);
         break;
       case BrowseKind::SaveFile:
-        path = QFileDialog::getSaveFileName(parent, label, start, filter);
+        path = chooseSaveFile(parent, label, start, filter);
         break;
       case BrowseKind::Folder:
-        path = QFileDialog::getExistingDirectory(parent, label, edit->text());
+        path = chooseFolder(parent, label, edit->text());
         break;
     }
     if (!path.isEmpty()) {

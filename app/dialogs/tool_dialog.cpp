@@ -1,7 +1,6 @@
 #include "app/dialogs/tool_dialog.h"
 
 #include <QDialogButtonBox>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -11,6 +10,7 @@
 #include <algorithm>
 #include <exception>
 
+#include "app/common/file_chooser.h"
 #include "app/document/model_document.h"
 #include "core/log.h"
 
@@ -148,14 +148,14 @@ QString ToolDialog::getStartFolder() const {
 }
 
 void ToolDialog::chooseAndLoad() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Load Settings"), getStartFolder(),
-                                                    getSettingsFilter());
+  const QString path =
+      chooseOpenFile(this, tr("Load Settings"), getStartFolder(), getSettingsFilter());
   if (!path.isEmpty()) loadSettingsFrom(path);
 }
 
 void ToolDialog::chooseAndSave() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save Settings"), getStartFolder(),
-                                                    getSettingsFilter());
+  const QString path =
+      chooseSaveFile(this, tr("Save Settings"), getStartFolder(), getSettingsFilter());
   if (!path.isEmpty()) saveSettingsTo(path);
 }
 

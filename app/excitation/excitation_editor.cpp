@@ -3,7 +3,6 @@
 #include <QAction>
 #include <QCheckBox>
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
@@ -23,6 +22,7 @@
 #include <cmath>
 #include <limits>
 
+#include "app/common/file_chooser.h"
 #include "app/excitation/control_curve_editor.h"
 #include "core/error.h"
 #include "core/model/model.h"
@@ -506,14 +506,14 @@ QString ExcitationEditor::getStatusText() const { return statusLabel_->text(); }
 // --- Menu actions -----------------------------------------------------------
 
 void ExcitationEditor::onOpen() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Open Controls"), QString(),
-                                                    tr("Controls (*.xml *.sto)"));
+  const QString path =
+      chooseOpenFile(this, tr("Open Controls"), QString(), tr("Controls (*.xml *.sto)"));
   if (!path.isEmpty()) openControlSet(path);
 }
 
 void ExcitationEditor::onLoadForwardSetup() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Load Forward Setup"), QString(),
-                                                    tr("Forward setup files (*.xml)"));
+  const QString path =
+      chooseOpenFile(this, tr("Load Forward Setup"), QString(), tr("Forward setup files (*.xml)"));
   if (path.isEmpty()) return;
   if (loadForwardSetup(path))
     setStatus(tr("Forward setup %1: %2 to %3 s; Simulate runs it with these controls.")
@@ -525,7 +525,7 @@ void ExcitationEditor::onLoadForwardSetup() {
 void ExcitationEditor::onSave(bool saveAs) {
   QString path = filePath_;
   if (saveAs || path.isEmpty() || path.endsWith(".sto"))
-    path = QFileDialog::getSaveFileName(this, tr("Save Controls"), path, tr("Controls (*.xml)"));
+    path = chooseSaveFile(this, tr("Save Controls"), path, tr("Controls (*.xml)"));
   if (!path.isEmpty()) saveControlSet(path);
 }
 

@@ -1,7 +1,6 @@
 #include "app/panels/messages_panel.h"
 
 #include <QClipboard>
-#include <QFileDialog>
 #include <QGuiApplication>
 #include <QHBoxLayout>
 #include <QMenu>
@@ -9,6 +8,7 @@
 #include <QPushButton>
 #include <QVBoxLayout>
 
+#include "app/common/file_chooser.h"
 #include "core/io/file_util.h"
 
 namespace kinesim {
@@ -134,8 +134,8 @@ bool MessagesPanel::saveToFile(const QString& path, QString* error) const {
 }
 
 void MessagesPanel::chooseFileAndSave() {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Save Messages"), "messages.log",
-                                                    tr("Log files (*.log *.txt);;All files (*)"));
+  const QString path = chooseSaveFile(this, tr("Save Messages"), "messages.log",
+                                      tr("Log files (*.log *.txt);;All files (*)"));
   if (path.isEmpty()) return;
   QString error;
   if (!saveToFile(path, &error)) log::error("Could not save the messages: " + error.toStdString());

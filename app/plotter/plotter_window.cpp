@@ -5,7 +5,6 @@
 #include <QComboBox>
 #include <QCoreApplication>
 #include <QDoubleSpinBox>
-#include <QFileDialog>
 #include <QFileInfo>
 #include <QFormLayout>
 #include <QGraphicsLayout>
@@ -30,6 +29,7 @@
 #include <cmath>
 #include <limits>
 
+#include "app/common/file_chooser.h"
 #include "app/document/model_document.h"
 #include "app/plotter/plot_chart_view.h"
 #include "core/error.h"
@@ -344,8 +344,8 @@ void PlotterWindow::onPlotMuscles() {
 }
 
 void PlotterWindow::onLoadFile() {
-  const QString path = QFileDialog::getOpenFileName(this, tr("Load Data File"), QString(),
-                                                    tr("Motion and storage files (*.mot *.sto)"));
+  const QString path = chooseOpenFile(this, tr("Load Data File"), QString(),
+                                      tr("Motion and storage files (*.mot *.sto)"));
   if (path.isEmpty()) return;
   QString error;
   if (!loadTableFile(path, &error)) showError(error);
@@ -513,8 +513,8 @@ bool PlotterWindow::exportCsv(const QString& path, QString* error) {
 }
 
 void PlotterWindow::onExport(const QString& kind) {
-  const QString path = QFileDialog::getSaveFileName(this, tr("Export Plot"), "plot." + kind,
-                                                    kind.toUpper() + " (*." + kind + ")");
+  const QString path =
+      chooseSaveFile(this, tr("Export Plot"), "plot." + kind, kind.toUpper() + " (*." + kind + ")");
   if (path.isEmpty()) return;
   QString error;
   const bool ok = kind == "png"   ? exportPng(path, &error)

@@ -1,8 +1,9 @@
 #include "app/shell/file_controller.h"
 
-#include <QFileDialog>
 #include <QFileInfo>
+#include <QWidget>
 
+#include "app/common/file_chooser.h"
 #include "app/document/model_document.h"
 #include "app/shell/file_kinds.h"
 #include "app/shell/settings.h"
@@ -108,30 +109,29 @@ bool FileController::saveModelAs(const QString& path) {
 }
 
 void FileController::chooseAndOpenModel() {
-  const QString path = QFileDialog::getOpenFileName(
-      dialogParent_, tr("Open Model"), settings_.getLastFolder(kModelFolder), getModelFileFilter());
+  const QString path = chooseOpenFile(dialogParent_, tr("Open Model"),
+                                      settings_.getLastFolder(kModelFolder), getModelFileFilter());
   if (!path.isEmpty()) openModel(path);
 }
 
 void FileController::chooseAndOpenMotion() {
   const QStringList paths =
-      QFileDialog::getOpenFileNames(dialogParent_, tr("Load Motion"),
-                                    settings_.getLastFolder(kMotionFolder), getMotionFileFilter());
+      chooseOpenFiles(dialogParent_, tr("Load Motion"), settings_.getLastFolder(kMotionFolder),
+                      getMotionFileFilter());
   openFiles(paths);
 }
 
 void FileController::chooseAndOpenMarkers() {
   const QString path =
-      QFileDialog::getOpenFileName(dialogParent_, tr("Load Experimental Markers"),
-                                   settings_.getLastFolder(kMotionFolder), getMarkerFileFilter());
+      chooseOpenFile(dialogParent_, tr("Load Experimental Markers"),
+                     settings_.getLastFolder(kMotionFolder), getMarkerFileFilter());
   if (!path.isEmpty()) openMarkers(path);
 }
 
 void FileController::chooseAndSaveModelAs() {
   if (!document_.hasModel()) return;
-  const QString path =
-      QFileDialog::getSaveFileName(dialogParent_, tr("Save Model As"),
-                                   settings_.getLastFolder(kModelFolder), getModelFileFilter());
+  const QString path = chooseSaveFile(dialogParent_, tr("Save Model As"),
+                                      settings_.getLastFolder(kModelFolder), getModelFileFilter());
   if (!path.isEmpty()) saveModelAs(path);
 }
 

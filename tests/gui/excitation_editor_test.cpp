@@ -8,7 +8,6 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QElapsedTimer>
-#include <QFileDialog>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMouseEvent>
@@ -237,64 +236,32 @@ TEST_F(ExcitationEditorTest, SimulateRunsOnAWorkerAndMatchesTheTool) {
   EXPECT_NEAR(peak, 25.67, 0.5);
 }
 
-// The toolbar's "Load Forward Setup...": the file dialog a person sees,
-// answered with the psoas setup, gives the editor that setup and its
-// controls, ready to Simulate.
+// The toolbar's Load Forward Setup... asks for a setup file (answered in
+// place of the file dialog, see FileAnswers) and loads it; Cancel changes
+// nothing.
 TEST_F(ExcitationEditorTest, LoadForwardSetupFromTheToolbar) {
-  // Skipped: offscreen, Qt's own file dialog sometimes closes without the
-  // file selected here (about 1 run in 3), which made this test flaky; the
-  // loading it triggers is tested through loadForwardSetup above.
-  GTEST_SKIP() << "flaky offscreen QFileDialog answering; see the closing note of issue 7";
   ExcitationEditor e;
   e.show();
   auto* action = e.findChild<QAction*>("loadForwardSetupAction");
   ASSERT_NE(action, nullptr);
   const QString setup = psoasPath("leg39_FD_locked_psoas_Setup.xml");
-  bool answered = false;
-  // The dialog is modal: answer it from the event loop it runs, found among
-  // the top-level widgets (offscreen, it need not be the active modal
-  // widget). The answer is repeated until the dialog closes (its accept can
-  // wait on its folder listing), and after 10 s the dialog is rejected, so
-  // the test fails instead of hanging.
-  QElapsedTimer waited;
-  waited.start();
-  QTimer answer;
-  QObject::connect(&answer, &QTimer::timeout, [&] {
-    for (QWidget* w : QApplication::topLevelWidgets()) {
-      auto* dialog = qobject_cast<QFileDialog*>(w);
-      if (!dialog || !dialog->isVisible()) continue;
-      if (waited.elapsed() > 10000) {
-        dialog->reject();
-        return;
-      }
-      EXPECT_EQ(dialog->windowTitle(), "Load Forward Setup");
-      dialog->selectFile(setup);
-      static_cast<QDialog*>(dialog)->done(QDialog::Accepted);  // OK, without its folder check
-      answered = true;
-      return;
-    }
-  });
-  answer.start(20);
+  files_.choose(setup);
   action->trigger();
-  ASSERT_TRUE(answered);
+  ASSERT_EQ(files_.getAsked().size(), 1u);
+  EXPECT_EQ(files_.getAsked()[0].kind, FileQuestion::OpenFile);
+  EXPECT_EQ(files_.getAsked()[0].title, "Load Forward Setup");
+  EXPECT_TRUE(files_.getAsked()[0].filter.contains("*.xml"));
   ASSERT_TRUE(e.hasForwardSettings()) << e.getStatusText().toStdString();
   EXPECT_EQ(e.getForwardSettings(), readForwardSettings(setup.toStdString()));
   EXPECT_EQ(e.getControlSet().controls.size(), 9u);  // the setup's own controls
   EXPECT_TRUE(e.getStatusText().contains("leg39_FD_locked_psoas_Setup.xml"))
       << e.getStatusText().toStdString();
-  // A cancelled dialog changes nothing.
-  QTimer cancel;
-  QObject::connect(&cancel, &QTimer::timeout, [&] {
-    for (QWidget* w : QApplication::topLevelWidgets())
-      if (auto* dialog = qobject_cast<QFileDialog*>(w); dialog && dialog->isVisible()) {
-        cancel.stop();
-        dialog->reject();
-        return;
-      }
-  });
-  cancel.start(20);
+  const QString statusBefore = e.getStatusText();
+  files_.cancel();
   action->trigger();
+  EXPECT_EQ(files_.getAsked().size(), 2u);
   EXPECT_EQ(e.getForwardSettings(), readForwardSettings(setup.toStdString()));
+  EXPECT_EQ(e.getStatusText(), statusBefore);
 }
 
 // With "Update while editing", each edit re-simulates; the result follows

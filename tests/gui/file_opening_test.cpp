@@ -138,5 +138,46 @@ TEST_F(FileOpeningTest, SaveModelAsWritesTheModel) {
   EXPECT_FALSE(w->getLastError().isEmpty());
 }
 
+// The File menu's items ask for their files (answered in place of the file
+// dialog, starting in the folder last used for that kind) and open them.
+TEST_F(FileOpeningTest, FileMenuItemsAskForTheirFilesAndOpenThem) {
+  auto w = makeWindow("file_menu");
+  const MainActions& a = w->getActions();
+  files_.choose(getLeg39ModelPath());
+  a.openModel->trigger();
+  ASSERT_EQ(files_.getAsked().size(), 1u);
+  EXPECT_EQ(files_.getAsked()[0].title, "Open Model");
+  EXPECT_TRUE(files_.getAsked()[0].filter.contains("*.osim"));
+  ASSERT_TRUE(w->getDocument().hasModel());
+  EXPECT_EQ(w->getDocument().getModel().getName(), "leg39");
+
+  files_.choose(getLeg39MotionPath());
+  a.loadMotion->trigger();
+  ASSERT_EQ(files_.getAsked().size(), 2u);
+  EXPECT_EQ(files_.getAsked()[1].kind, FileQuestion::OpenFiles);
+  EXPECT_TRUE(w->getDocument().hasMotion());
+  EXPECT_TRUE(w->getDocument().getMotionName().endsWith("leg39_swing_ik.sto"));
+
+  files_.choose(getLeg39MarkersPath());
+  a.loadMarkers->trigger();
+  EXPECT_NE(w->getDocument().getMarkers(), nullptr);
+
+  const std::string out = makeOutputDir("gui/file_menu_files") + "/copy.osim";
+  files_.choose(QString::fromStdString(out));
+  a.saveModelAs->trigger();
+  ASSERT_EQ(files_.getAsked().size(), 4u);
+  EXPECT_EQ(files_.getAsked()[3].kind, FileQuestion::SaveFile);
+  // The model folder is remembered from the model opened above.
+  EXPECT_TRUE(files_.getAsked()[3].start.endsWith("models/leg39"))
+      << files_.getAsked()[3].start.toStdString();
+  EXPECT_EQ(readFile(out), readFile(getLeg39ModelPath().toStdString()));
+
+  // Cancel opens nothing and keeps the model.
+  files_.cancel();
+  a.openModel->trigger();
+  EXPECT_EQ(w->getDocument().getModel().getName(), "leg39");
+  EXPECT_TRUE(files_.allAnswered());
+}
+
 }  // namespace
 }  // namespace kinesim::test

@@ -9,9 +9,12 @@
 #include <QCoreApplication>
 #include <QElapsedTimer>
 #include <QString>
+#include <deque>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "app/common/file_chooser.h"
 #include "app/panels/messages_panel.h"
 #include "app/shell/file_controller.h"
 #include "app/shell/main_window.h"
@@ -29,9 +32,45 @@ inline QApplication& getApplication() {
   return *app;
 }
 
+// Answers the application's file questions (app/common/file_chooser.h) in
+// place of Qt's modal dialogs, as a person would: each question takes the
+// next queued answer (paths; none = Cancel) and is recorded. A question with
+// no answer queued is a test failure, answered with Cancel.
+class FileAnswers {
+ public:
+  FileAnswers() {
+    previous_ = setFileAnswerer([this](const FileRequest& r) {
+      asked_.push_back(r);
+      if (answers_.empty()) {
+        ADD_FAILURE() << "unexpected file question: " << r.title.toStdString();
+        return QStringList();
+      }
+      QStringList a = answers_.front();
+      answers_.pop_front();
+      return a;
+    });
+  }
+  ~FileAnswers() { setFileAnswerer(previous_); }
+  FileAnswers(const FileAnswers&) = delete;
+  FileAnswers& operator=(const FileAnswers&) = delete;
+
+  void choose(const QString& path) { answers_.push_back({path}); }
+  void cancel() { answers_.push_back({}); }
+  const std::vector<FileRequest>& getAsked() const { return asked_; }
+  bool allAnswered() const { return answers_.empty(); }
+
+ private:
+  FileAnswerer previous_;
+  std::deque<QStringList> answers_;
+  std::vector<FileRequest> asked_;
+};
+
+// Every widget test runs with a FileAnswers, so a file question a test did
+// not expect fails it instead of waiting on a dialog nobody answers.
 class GuiTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { getApplication(); }
+  FileAnswers files_;
 };
 
 inline QString getLeg39ModelPath() {

@@ -9,7 +9,9 @@
 #include <QLineEdit>
 #include <QLineSeries>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QTableWidget>
+#include <filesystem>
 
 #include "app/dialogs/ik_dialog.h"
 #include "app/document/model_document.h"
@@ -58,6 +60,44 @@ TEST_F(IKDialogTest, OpensFromTheToolsMenuWithTheModelsNameAndMarkerCount) {
   EXPECT_EQ(dialog_->getTaskTable()->rowCount(), 12);
   window_->getActions().inverseKinematics->trigger();  // the same dialog again
   EXPECT_EQ(window_->getInverseKinematicsDialog(), dialog_);
+}
+
+// The buttons a person uses: Load Settings... and a Browse... button ask for
+// a file (answered in place of the file dialog) and fill the form from it;
+// Save Settings... writes the setup where the answer says; Cancel keeps all.
+TEST_F(IKDialogTest, LoadSaveAndBrowseButtonsAskForTheirFiles) {
+  const QString setup =
+      QString::fromStdString(getSourcePath("data/leg39/leg39_swing_IK_Setup.xml"));
+  files_.choose(setup);
+  dialog_->findChild<QPushButton*>("loadSettings")->click();
+  ASSERT_EQ(files_.getAsked().size(), 1u);
+  EXPECT_EQ(files_.getAsked()[0].kind, FileQuestion::OpenFile);
+  EXPECT_EQ(files_.getAsked()[0].title, "Load Settings");
+  EXPECT_TRUE(dialog_->getMarkerFileEdit()->text().endsWith("data/leg39/leg39_swing.trc"));
+  const InverseKinematicsSettings file = readInverseKinematicsSettings(setup.toStdString());
+  EXPECT_EQ(dialog_->getSettings().tasks, file.tasks);
+
+  const std::string saved = outputDir_ + "/saved_IK_Setup.xml";
+  files_.choose(QString::fromStdString(saved));
+  dialog_->findChild<QPushButton*>("saveSettings")->click();
+  ASSERT_EQ(files_.getAsked().size(), 2u);
+  EXPECT_EQ(files_.getAsked()[1].kind, FileQuestion::SaveFile);
+  EXPECT_EQ(readInverseKinematicsSettings(saved).tasks, file.tasks);
+
+  // Browse... for the marker file opens at the current file's folder.
+  const std::string trc = outputDir_ + "/copy.trc";
+  std::filesystem::copy_file(getSourcePath("data/leg39/leg39_swing.trc"), trc);
+  files_.choose(QString::fromStdString(trc));
+  dialog_->findChild<QPushButton*>("markerFileBrowse")->click();
+  ASSERT_EQ(files_.getAsked().size(), 3u);
+  EXPECT_TRUE(files_.getAsked()[2].start.endsWith("data/leg39"))
+      << files_.getAsked()[2].start.toStdString();
+  EXPECT_EQ(dialog_->getMarkerFileEdit()->text().toStdString(), trc);
+
+  files_.cancel();
+  dialog_->findChild<QPushButton*>("markerFileBrowse")->click();
+  EXPECT_EQ(dialog_->getMarkerFileEdit()->text().toStdString(), trc);
+  EXPECT_TRUE(files_.allAnswered());
 }
 
 TEST_F(IKDialogTest, LoadingTheSetupFillsTheTrialTasksAndTimeRangeFromTheFile) {
