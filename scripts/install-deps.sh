@@ -9,6 +9,8 @@ packages=(
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-svg-dev
   libopenscenegraph-dev libgl1-mesa-dri libglx-mesa0
   xvfb xauth fonts-dejavu-core
+  # The decimal-comma locale tests compile de_DE from its source in here.
+  locales
   libgtest-dev libgmock-dev libbenchmark-dev clang-format
   # Hardening (docs/hardening.md): clang with libFuzzer and its sanitizer
   # runtimes for scripts/fuzz.sh; llvm for llvm-symbolizer (readable reports).

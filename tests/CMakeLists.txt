@@ -28,9 +28,31 @@ function(kinesim_add_test_suite name)
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}" PROPERTIES ${props})
 endfunction()
 
+# The decimal-comma tests of the readers and writers (tests/support/
+# comma_locale.h) need a locale such as de_DE, which few machines generate.
+# Debian ships its source (package locales): compiled into the build tree it
+# needs no root, and LOCPATH points core_io_tests at it.
+set(KINESIM_TEST_LOCPATH "${CMAKE_BINARY_DIR}/locales")
+find_program(KINESIM_LOCALEDEF localedef)
+if(KINESIM_LOCALEDEF AND EXISTS /usr/share/i18n/locales/de_DE
+   AND NOT EXISTS "${KINESIM_TEST_LOCPATH}/de_DE.UTF-8/LC_NUMERIC")
+  file(MAKE_DIRECTORY "${KINESIM_TEST_LOCPATH}")
+  execute_process(COMMAND "${KINESIM_LOCALEDEF}" -i de_DE -f UTF-8
+                          "${KINESIM_TEST_LOCPATH}/de_DE.UTF-8"
+                  OUTPUT_QUIET ERROR_VARIABLE localedef_error)
+endif()
+set(core_io_environment "")
+if(EXISTS "${KINESIM_TEST_LOCPATH}/de_DE.UTF-8/LC_NUMERIC")
+  set(core_io_environment "LOCPATH=${KINESIM_TEST_LOCPATH}")
+else()
+  message(STATUS "No de_DE locale for the decimal-comma tests (they will skip): ${localedef_error}")
+endif()
 kinesim_add_test_suite(core_io_tests
   GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/core/io/*_test.cpp" "${CMAKE_CURRENT_SOURCE_DIR}/core/log_test.cpp"
-  LIBS kinesim_base)
+  LIBS kinesim_base ENVIRONMENT "${core_io_environment}")
+if(core_io_environment)
+  target_compile_definitions(core_io_tests PRIVATE KINESIM_COMMA_LOCALE_BUILT)
+endif()
 kinesim_add_test_suite(core_functions_tests
   GLOBS "${CMAKE_CURRENT_SOURCE_DIR}/core/functions/*_test.cpp"
   LIBS kinesim_functions)

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "support/comma_locale.h"
 #include "support/test_paths.h"
 
 namespace kinesim {
@@ -47,27 +48,6 @@ std::string getErrorMessage(const std::function<void()>& f) {
 std::string getParseError(const std::string& text, const std::string& path = "test.sto") {
   return getErrorMessage([&] { parseStorage(text, path); });
 }
-
-// Switches LC_NUMERIC to a locale with a decimal comma (as a Qt GUI may, by
-// calling setlocale(LC_ALL, "")) for the life of the object; isActive() is
-// false when no such locale is installed.
-class CommaLocale {
- public:
-  CommaLocale() : saved_(std::setlocale(LC_NUMERIC, nullptr)) {
-    for (const char* name : {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "fr_FR.utf8", "de_DE"})
-      if (std::setlocale(LC_NUMERIC, name) && std::string(localeconv()->decimal_point) == ",") {
-        active_ = true;
-        return;
-      }
-    std::setlocale(LC_NUMERIC, saved_.c_str());
-  }
-  ~CommaLocale() { std::setlocale(LC_NUMERIC, saved_.c_str()); }
-  bool isActive() const { return active_; }
-
- private:
-  std::string saved_;
-  bool active_ = false;
-};
 
 #define EXPECT_CONTAINS(text, needle) \
   EXPECT_NE(std::string(text).find(needle), std::string::npos) << "in: " << (text)
@@ -637,8 +617,8 @@ TEST(StorageLargeTableTest, HundredThousandRowsRoundTrip) {
 
 TEST(StorageLocaleTest, ReadsAndWritesTheSameUnderADecimalCommaLocale) {
   const std::string original = test::readFile(test::getSharedPath(kIkMotion));
-  const CommaLocale locale;
-  if (!locale.isActive()) GTEST_SKIP() << "no locale with a decimal comma is installed";
+  const test::CommaLocale locale;
+  KINESIM_REQUIRE_COMMA_LOCALE(locale);
   const Table t = parseStorage(original, "ik.sto");
   EXPECT_EQ(t.getTime(0), -0.03333333);
   EXPECT_EQ(formatStorage(t), original);  // "%16.8lf" would write commas here

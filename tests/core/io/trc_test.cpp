@@ -10,6 +10,7 @@
 #include <random>
 
 #include "core/error.h"
+#include "support/comma_locale.h"
 #include "support/synthetic_trc.h"
 #include "support/test_paths.h"
 
@@ -36,27 +37,6 @@ std::string getErrorMessage(const std::function<void()>& f) {
 std::string getParseError(const std::string& text, const std::string& path = "test.trc") {
   return getErrorMessage([&] { parseTrc(text, path); });
 }
-
-// Switches LC_NUMERIC to a locale with a decimal comma (as a Qt GUI may, by
-// calling setlocale(LC_ALL, "")) for the life of the object; isActive() is
-// false when no such locale is installed.
-class CommaLocale {
- public:
-  CommaLocale() : saved_(std::setlocale(LC_NUMERIC, nullptr)) {
-    for (const char* name : {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "fr_FR.utf8", "de_DE"})
-      if (std::setlocale(LC_NUMERIC, name) && std::string(localeconv()->decimal_point) == ",") {
-        active_ = true;
-        return;
-      }
-    std::setlocale(LC_NUMERIC, saved_.c_str());
-  }
-  ~CommaLocale() { std::setlocale(LC_NUMERIC, saved_.c_str()); }
-  bool isActive() const { return active_; }
-
- private:
-  std::string saved_;
-  bool active_ = false;
-};
 
 #define EXPECT_CONTAINS(text, needle) \
   EXPECT_NE(std::string(text).find(needle), std::string::npos) << "in: " << (text)
@@ -527,8 +507,8 @@ TEST(TrcLargeFileTest, HundredThousandFramesRead) {
 }
 
 TEST(TrcLocaleTest, ReadsAndWritesTheSameUnderADecimalCommaLocale) {
-  const CommaLocale locale;
-  if (!locale.isActive()) GTEST_SKIP() << "no locale with a decimal comma is installed";
+  const test::CommaLocale locale;
+  KINESIM_REQUIRE_COMMA_LOCALE(locale);
   const MarkerData d = readTrc(test::getSharedPath(kSwing));
   EXPECT_EQ(d.positions[0][0][0], -26.4161319 * 0.001);
   const std::string path = test::makeOutputDir("trc_locale") + "/swing.trc";

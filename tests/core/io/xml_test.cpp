@@ -10,6 +10,7 @@
 #include <functional>
 
 #include "core/error.h"
+#include "support/comma_locale.h"
 #include "support/test_paths.h"
 
 namespace kinesim {
@@ -138,23 +139,13 @@ TEST_F(XmlDocumentTest, ParsesBooleans) {
 
 TEST(XmlTest, NumbersDoNotDependOnTheCLocale) {
   // A Qt GUI calls setlocale(LC_ALL, ""): with a German or French locale
-  // strtod stops at the '.' of "1.5". Needs such a locale installed.
-  const std::string saved = std::setlocale(LC_NUMERIC, nullptr);
-  const char* found = nullptr;
-  for (const char* name : {"de_DE.UTF-8", "de_DE.utf8", "fr_FR.UTF-8", "fr_FR.utf8", "de_DE"})
-    if (std::setlocale(LC_NUMERIC, name) && std::string(localeconv()->decimal_point) == ",") {
-      found = name;
-      break;
-    }
-  if (!found) {
-    std::setlocale(LC_NUMERIC, saved.c_str());
-    GTEST_SKIP() << "no locale with a decimal comma is installed";
-  }
+  // strtod stops at the '.' of "1.5".
+  const test::CommaLocale locale;
+  KINESIM_REQUIRE_COMMA_LOCALE(locale);
   const xml::Document doc = xml::parseDocument("<a>1.5 2.25</a>", "l.xml");
   EXPECT_EQ(xml::parseNumbers(doc, doc.getRoot(), xml::getText(doc.getRoot())),
             (std::vector<double>{1.5, 2.25}));
   EXPECT_EQ(xml::formatNumber(0.5), "0.5");
-  std::setlocale(LC_NUMERIC, saved.c_str());
 }
 
 TEST(XmlTest, FormatNumberIsShortestRoundTrip) {
