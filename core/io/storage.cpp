@@ -183,6 +183,19 @@ const char* const kSimmBanner = "# SIMM Motion File Header:";
 
 // ---- Reading ----
 
+// True if a first line is a header line (a key, the SIMM banner or endheader)
+// rather than the table's name: the reader's rule for the first line, which
+// the writer also uses to refuse names that would not read back as names.
+bool readsAsHeaderLine(std::string_view raw) {
+  const std::string_view line = trim(raw);
+  if (line.empty()) return false;
+  const std::string_view key = line.substr(0, line.find_first_of(" \t="));
+  if (key == "endheader" || line == kSimmBanner || isKnownHeaderKey(key)) return true;
+  const size_t eq = line.find('=');
+  return eq != std::string_view::npos && isKnownHeaderKey(trim(line.substr(0, eq)));
+}
+
+
 class StorageParser {
  public:
   StorageParser(std::string_view text, const std::string& path) : lines_(text), path_(path) {}
@@ -285,8 +298,8 @@ class StorageParser {
         const std::string_view k = trim(line.substr(0, eq));
         const std::string_view v = trim(line.substr(eq + 1));
         // The first line is the table's name even when it holds an '='
-        // (the writer puts any name there), unless it is a header key.
-        const bool isName = wasFirst && !haveName_ && !isKnownHeaderKey(k);
+        // (the writer puts any name there), unless it is a header line.
+        const bool isName = wasFirst && !haveName_ && !readsAsHeaderLine(line);
         if (!isName && !k.empty() && k.find_first_of(" \t") == std::string_view::npos) {
           handleKey(k, v);
           continue;
@@ -528,17 +541,6 @@ void checkText(const std::string& what, const std::string& text, bool allowSpace
                 (allowSpaces ? "a line break." : "a space, tab or line break."));
 }
 
-// True if readHeader would take this first line for a header key, the SIMM
-// banner or endheader rather than for the table's name.
-bool nameReadsAsHeaderLine(const std::string& name) {
-  const std::string_view line = trim(name);
-  if (line.empty()) return false;
-  const std::string_view key = line.substr(0, line.find_first_of(" \t="));
-  if (key == "endheader" || line == kSimmBanner || isKnownHeaderKey(key)) return true;
-  const size_t eq = line.find('=');
-  return eq != std::string_view::npos && isKnownHeaderKey(trim(line.substr(0, eq)));
-}
-
 // The name with its first '=' and blanks made '_', which reads back as a name.
 std::string sanitizedNameHint(const std::string& name) {
   std::string out(trim(name));
@@ -578,7 +580,7 @@ std::string formatStorage(const Table& table, const StorageWriteOptions& options
   // The name is the first line, and a first line that is a header key is read
   // as that key (files without a name line exist): such a name would not come
   // back, so it is refused rather than silently lost.
-  if (nameReadsAsHeaderLine(table.getName()))
+  if (readsAsHeaderLine(table.getName()))
     throw Error("cannot write the storage file: the name " + quote(table.getName()) +
                 " would be read back as a header line, not as the name; rename the table "
                 "(for example to \"" +
