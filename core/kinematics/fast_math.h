@@ -1,5 +1,6 @@
 // Plain 3-vectors, 3x3 matrices and rigid transforms for kinematic inner
-// loops. Debian's Simbody is built without NDEBUG, so its Vec3 fills every
+// loops: IK's FastKinematics and the forward tool's tree dynamics and muscle
+// paths. Debian's Simbody is built without NDEBUG, so its Vec3 fills every
 // default-constructed value with NaN and Transform composition is an
 // out-of-line call; these are trivially inlined instead (about 3x less work
 // per pose in FastKinematics). Conversions to SimTK types are at the edges.
@@ -14,10 +15,12 @@ namespace kinesim::fast {
 struct Vec3 {
   double x = 0, y = 0, z = 0;
   Vec3() = default;
-  Vec3(double a, double b, double c) : x(a), y(b), z(c) {}
+  constexpr Vec3(double a, double b, double c) : x(a), y(b), z(c) {}
   explicit Vec3(const SimTK::Vec3& v) : x(v[0]), y(v[1]), z(v[2]) {}
   SimTK::Vec3 toSimTK() const { return SimTK::Vec3(x, y, z); }
   double operator[](int i) const { return i == 0 ? x : (i == 1 ? y : z); }
+  double& operator[](int i) { return i == 0 ? x : (i == 1 ? y : z); }
+  double norm() const { return std::sqrt(x * x + y * y + z * z); }
   Vec3& operator+=(const Vec3& o) {
     x += o.x;
     y += o.y;
@@ -36,6 +39,7 @@ inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b
 inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 inline Vec3 operator-(const Vec3& a) { return {-a.x, -a.y, -a.z}; }
 inline Vec3 operator*(double s, const Vec3& a) { return {s * a.x, s * a.y, s * a.z}; }
+inline Vec3 operator*(const Vec3& a, double s) { return {s * a.x, s * a.y, s * a.z}; }
 inline double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 inline Vec3 cross(const Vec3& a, const Vec3& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
@@ -45,6 +49,11 @@ inline bool isZero(const Vec3& a) { return a.x == 0 && a.y == 0 && a.z == 0; }
 // Row-major.
 struct Mat33 {
   double m[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  Mat33() = default;
+  explicit Mat33(const SimTK::Mat33& a) {
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) m[3 * i + j] = a(i, j);
+  }
   static Mat33 zero() {
     Mat33 r;
     for (double& v : r.m) v = 0;
@@ -69,13 +78,22 @@ inline Vec3 multiplyTransposed(const Mat33& R, const Vec3& v) {
   return {m[0] * v.x + m[3] * v.y + m[6] * v.z, m[1] * v.x + m[4] * v.y + m[7] * v.z,
           m[2] * v.x + m[5] * v.y + m[8] * v.z};
 }
+// Written out: GCC -O2 does not unroll the loops, and this product is the
+// most frequent operation of the forward tool's kinematics.
 inline Mat33 operator*(const Mat33& A, const Mat33& B) {
-  Mat33 C;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      C.m[3 * i + j] =
-          A.m[3 * i] * B.m[j] + A.m[3 * i + 1] * B.m[3 + j] + A.m[3 * i + 2] * B.m[6 + j];
-  return C;
+  const double* a = A.m;
+  const double* b = B.m;
+  Mat33 r;
+  r.m[0] = a[0] * b[0] + a[1] * b[3] + a[2] * b[6];
+  r.m[1] = a[0] * b[1] + a[1] * b[4] + a[2] * b[7];
+  r.m[2] = a[0] * b[2] + a[1] * b[5] + a[2] * b[8];
+  r.m[3] = a[3] * b[0] + a[4] * b[3] + a[5] * b[6];
+  r.m[4] = a[3] * b[1] + a[4] * b[4] + a[5] * b[7];
+  r.m[5] = a[3] * b[2] + a[4] * b[5] + a[5] * b[8];
+  r.m[6] = a[6] * b[0] + a[7] * b[3] + a[8] * b[6];
+  r.m[7] = a[6] * b[1] + a[7] * b[4] + a[8] * b[7];
+  r.m[8] = a[6] * b[2] + a[7] * b[5] + a[8] * b[8];
+  return r;
 }
 inline Mat33 transpose(const Mat33& A) {
   Mat33 T;
@@ -83,8 +101,14 @@ inline Mat33 transpose(const Mat33& A) {
     for (int j = 0; j < 3; ++j) T.m[3 * i + j] = A.m[3 * j + i];
   return T;
 }
-// Right-handed rotation by angle about the unit axis a (Rodrigues).
+inline bool isIdentity(const Mat33& a) {
+  return a.m[0] == 1 && a.m[1] == 0 && a.m[2] == 0 && a.m[3] == 0 && a.m[4] == 1 && a.m[5] == 0 &&
+         a.m[6] == 0 && a.m[7] == 0 && a.m[8] == 1;
+}
+// Right-handed rotation by angle about the unit axis a (Rodrigues); the
+// identity exactly, without sin and cos, at angle 0 (joint axes at rest).
 inline Mat33 rotationAbout(const Vec3& a, double angle) {
+  if (angle == 0) return Mat33();
   const double s = std::sin(angle), c = std::cos(angle), t = 1 - c;
   Mat33 R;
   R.m[0] = c + t * a.x * a.x;

@@ -9,8 +9,8 @@ PathEvaluator::PathEvaluator(const ModelDescription& m, const GeometryPathDescri
     Point p;
     p.type = d.type;
     p.body = d.frame.body;
-    p.X_BF = fd::Frame::fromTransform(d.frame.X_BF);
-    p.location = fd::V3(d.location);
+    p.X_BF = fast::Transform(d.frame.X_BF);
+    p.location = fast::Vec3(d.location);
     p.locationInBody = p.X_BF * p.location;
     p.coordinate = d.coordinate;
     p.rangeMin = d.rangeMin;
@@ -38,10 +38,10 @@ void PathEvaluator::calcLengthAndSpeed(const TreeDynamics& tree, const double* q
       const double c = q[p.coordinate];
       if (!(c >= p.rangeMin - 1e-5 && c <= p.rangeMax + 1e-5)) continue;
     }
-    fd::V3 inBody = p.locationInBody;
-    fd::V3 rdotF, dr;
+    fast::Vec3 inBody = p.locationInBody;
+    fast::Vec3 rdotF, dr;
     if (p.type == PathPointType::Moving) {
-      fd::V3 inFrame;
+      fast::Vec3 inFrame;
       for (int k = 0; k < 3; ++k) {
         const int c = p.coordinates[k];
         const double x = c >= 0 ? std::clamp(q[c], p.clampMin[k], p.clampMax[k]) : 0.0;
@@ -63,11 +63,11 @@ void PathEvaluator::calcLengthAndSpeed(const TreeDynamics& tree, const double* q
   }
   length = speed = 0;
   for (size_t i = 1; i < active_.size(); ++i) {
-    const fd::V3 d = active_[i].x - active_[i - 1].x;
-    const fd::V3 dv = active_[i].v - active_[i - 1].v;
+    const fast::Vec3 d = active_[i].x - active_[i - 1].x;
+    const fast::Vec3 dv = active_[i].v - active_[i - 1].v;
     const double dist = d.norm();
     length += dist;
-    speed += dist < SimTK::Eps ? dv.norm() : fd::dot(dv, d) / dist;
+    speed += dist < SimTK::Eps ? dv.norm() : fast::dot(dv, d) / dist;
   }
 }
 
@@ -76,28 +76,28 @@ void PathEvaluator::addForces(const TreeDynamics& tree, const double* C, double 
   const int ni = tree.getNumIndependent();
   // A moving point pulled by F also pushes on its coordinates:
   // (R_GF dr_F/dq_c) . F on q_c, then through C onto θ.
-  auto addMovingPointForce = [&](const Active& a, const fd::V3& F) {
+  auto addMovingPointForce = [&](const Active& a, const fast::Vec3& F) {
     const Point& p = points_[a.point];
     if (p.type != PathPointType::Moving) return;
-    const fd::M33 R_GF = tree.getRotation(p.body) * p.X_BF.R;
+    const fast::Mat33 R_GF = tree.getRotation(p.body) * p.X_BF.R;
     for (int k = 0; k < 3; ++k) {
       const int c = p.coordinates[k];
       if (c < 0 || !p.functions[k]) continue;
-      fd::V3 dr;
+      fast::Vec3 dr;
       dr[k] = a.dr[k];
-      const double force = fd::dot(R_GF * dr, F);
+      const double force = fast::dot(R_GF * dr, F);
       for (int i = 0; i < ni; ++i) rhs[i] += force * C[c * ni + i];
     }
   };
   for (size_t i = 0; i + 1 < active_.size(); ++i) {
     const Active& a = active_[i];
     const Active& b = active_[i + 1];
-    const fd::V3 d = b.x - a.x;
+    const fast::Vec3 d = b.x - a.x;
     const double dist = d.norm();
     if (dist < SimTK::Eps) continue;
     const int bodyA = points_[a.point].body, bodyB = points_[b.point].body;
     if (bodyA == bodyB) continue;
-    const fd::V3 F = (tension / dist) * d;
+    const fast::Vec3 F = (tension / dist) * d;
     tree.addPointForce(bodyA, a.x, F, rhs);
     tree.addPointForce(bodyB, b.x, -F, rhs);
     addMovingPointForce(a, F);

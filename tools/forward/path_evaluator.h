@@ -35,10 +35,10 @@ class PathEvaluator {
   struct Point {
     PathPointType type = PathPointType::Fixed;
     int body = 0;
-    fd::Frame X_BF;
-    fd::V3 location;        // in the frame
-    fd::V3 locationInBody;  // fixed and conditional points
-    int coordinate = -1;    // Conditional
+    fast::Transform X_BF;
+    fast::Vec3 location;        // in the frame
+    fast::Vec3 locationInBody;  // fixed and conditional points
+    int coordinate = -1;        // Conditional
     double rangeMin = 0, rangeMax = 0;
     FunctionPtr functions[3];  // Moving
     int coordinates[3] = {-1, -1, -1};
@@ -46,8 +46,8 @@ class PathEvaluator {
   };
   struct Active {
     int point = -1;
-    fd::V3 x, v;  // ground
-    fd::V3 dr;    // moving points: d(location in frame)_k / dq of axis k's coordinate
+    fast::Vec3 x, v;  // ground
+    fast::Vec3 dr;    // moving points: d(location in frame)_k / dq of axis k's coordinate
   };
 
   std::vector<Point> points_;

@@ -9,16 +9,16 @@ namespace kinesim {
 
 namespace {
 
-using fd::cross;
-using fd::dot;
-using fd::M33;
-using fd::V3;
+using fast::cross;
+using fast::dot;
+using fast::Mat33;
+using fast::Vec3;
 
 constexpr int kMaxColumns = 32;
 
-M33 makeInertiaMatrix(const std::array<double, 6>& i) {
+Mat33 makeInertiaMatrix(const std::array<double, 6>& i) {
   // Ixx Iyy Izz Ixy Ixz Iyz.
-  M33 r;
+  Mat33 r;
   const double m[9] = {i[0], i[3], i[4], i[3], i[1], i[5], i[4], i[5], i[2]};
   std::copy(m, m + 9, r.m);
   return r;
@@ -62,11 +62,11 @@ TreeDynamics::TreeDynamics(const Model& model, int numIndependent, bool useBuilt
       const SimTK::MassProperties mp = model.getMobilizedBody(static_cast<int>(b))
                                            .getBodyMassProperties(model.getDefaultState());
       body.mass = mp.getMass();
-      body.massCenter = V3(mp.getMassCenter());
-      body.centralInertia = M33::fromMat33(mp.calcCentralInertia().toMat33());
+      body.massCenter = Vec3(mp.getMassCenter());
+      body.centralInertia = Mat33(mp.calcCentralInertia().toMat33());
     } else if (d.mass > SimTK::SignificantReal) {  // massless bodies carry no inertia, as in Model
       body.mass = d.mass;
-      body.massCenter = V3(d.massCenter);
+      body.massCenter = Vec3(d.massCenter);
       body.centralInertia = makeInertiaMatrix(d.inertia);
     }
   }
@@ -75,15 +75,15 @@ TreeDynamics::TreeDynamics(const Model& model, int numIndependent, bool useBuilt
     Joint joint;
     joint.inboard = e.inboardBody;
     joint.outboard = e.outboardBody;
-    joint.X_PF = fd::Frame::fromTransform(j.parentFrame.X_BF);
-    joint.X_MB = fd::Frame::fromTransform(~j.childFrame.X_BF);
-    joint.identityR_PF = fd::isIdentity(joint.X_PF.R);
-    joint.identityR_MB = fd::isIdentity(joint.X_MB.R);
+    joint.X_PF = fast::Transform(j.parentFrame.X_BF);
+    joint.X_MB = fast::Transform(~j.childFrame.X_BF);
+    joint.identityR_PF = fast::isIdentity(joint.X_PF.R);
+    joint.identityR_MB = fast::isIdentity(joint.X_MB.R);
     if (j.type == JointType::Weld || (j.type == JointType::Custom && j.coordinates.empty())) {
       joint.weld = true;
     } else if (j.type == JointType::Pin || j.type == JointType::Slider) {
       Axis& a = joint.axes[j.type == JointType::Pin ? 0 : 3];
-      a.direction = j.type == JointType::Pin ? V3(0, 0, 1) : V3(1, 0, 0);
+      a.direction = j.type == JointType::Pin ? Vec3(0, 0, 1) : Vec3(1, 0, 0);
       a.linear = true;
       a.constant = false;
       a.numArguments = 1;
@@ -92,7 +92,7 @@ TreeDynamics::TreeDynamics(const Model& model, int numIndependent, bool useBuilt
       for (int k = 0; k < 6; ++k) {
         const TransformAxisDescription& d = j.spatialTransform[k];
         Axis& a = joint.axes[k];
-        a.direction = V3(SimTK::Vec3(SimTK::UnitVec3(d.axis)));  // normalized as Simbody does
+        a.direction = Vec3(SimTK::Vec3(SimTK::UnitVec3(d.axis)));  // normalized as Simbody does
         a.function = d.function;
         if (!a.function) continue;
         a.numArguments =
@@ -122,8 +122,8 @@ TreeDynamics::TreeDynamics(const Model& model, int numIndependent, bool useBuilt
     bodies_[e.outboardBody].moves = moves;
   }
   const size_t n = std::max(ni_, 1);
-  jw_.assign(bodies_.size() * n, V3());
-  jv_.assign(bodies_.size() * n, V3());
+  jw_.assign(bodies_.size() * n, Vec3());
+  jv_.assign(bodies_.size() * n, Vec3());
   axisColumns_.assign(6 * n, 0.0);
 }
 
@@ -165,20 +165,20 @@ void TreeDynamics::calcKinematics(const double* q, const double* qdot, const dou
                                   const double* C) {
   double* cols = axisColumns_.data();
   const int nc = ni_;
-  V3 wCol[kMaxColumns], vCol[kMaxColumns];
+  Vec3 wCol[kMaxColumns], vCol[kMaxColumns];
   for (const Joint& j : joints_) {
     const Body& P = bodies_[j.inboard];
     Body& B = bodies_[j.outboard];
-    const V3* JwP = &jw_[j.inboard * ni_];
-    const V3* JvP = &jv_[j.inboard * ni_];
-    V3* JwB = &jw_[j.outboard * ni_];
-    V3* JvB = &jv_[j.outboard * ni_];
+    const Vec3* JwP = &jw_[j.inboard * ni_];
+    const Vec3* JvP = &jv_[j.inboard * ni_];
+    Vec3* JwB = &jw_[j.outboard * ni_];
+    Vec3* JvB = &jv_[j.outboard * ni_];
 
     // The mobilizer's relative motion in F: X_FM, its velocity (ω, v of M's
     // origin), the acceleration at θ̈ = 0 and the velocity columns per θ̇_i.
-    M33 R_FM;
-    V3 p_FM, w_FM, v_FM, wdot_FM, vdot_FM;
-    for (int i = 0; i < nc; ++i) wCol[i] = vCol[i] = V3();
+    Mat33 R_FM;
+    Vec3 p_FM, w_FM, v_FM, wdot_FM, vdot_FM;
+    for (int i = 0; i < nc; ++i) wCol[i] = vCol[i] = Vec3();
     if (j.locked) {
       // Constant X_FM: recomputed only if a locked value changed. A body
       // fixed to a body at rest is at rest too: nothing to do once done.
@@ -190,9 +190,9 @@ void TreeDynamics::calcKinematics(const double* q, const double* qdot, const dou
         double s[6], sd[6], sdd[6];
         for (int k = 0; k < 6; ++k)
           evaluateAxis(j.axes[k], q, qdot, qddotBias, C, s[k], sd[k], sdd[k], cols + k * ni_);
-        j.cachedR_FM = M33::fromAngleAxis(s[0], j.axes[0].direction) *
-                       M33::fromAngleAxis(s[1], j.axes[1].direction) *
-                       M33::fromAngleAxis(s[2], j.axes[2].direction);
+        j.cachedR_FM = fast::rotationAbout(j.axes[0].direction, s[0]) *
+                       fast::rotationAbout(j.axes[1].direction, s[1]) *
+                       fast::rotationAbout(j.axes[2].direction, s[2]);
         j.cachedP_FM =
             s[3] * j.axes[3].direction + s[4] * j.axes[4].direction + s[5] * j.axes[5].direction;
         for (size_t k = 0; k < j.coordinates.size(); ++k) j.cachedQ[k] = q[j.coordinates[k]];
@@ -205,20 +205,20 @@ void TreeDynamics::calcKinematics(const double* q, const double* qdot, const dou
       for (int k = 0; k < 6; ++k)
         evaluateAxis(j.axes[k], q, qdot, qddotBias, C, s[k], sd[k], sdd[k], cols + k * ni_);
       // Zero angles (the usual second and third rotation) cost nothing.
-      const M33 R0 = M33::fromAngleAxis(s[0], j.axes[0].direction);
-      const M33 R01 = s[1] == 0 ? R0 : R0 * M33::fromAngleAxis(s[1], j.axes[1].direction);
-      R_FM = s[2] == 0 ? R01 : R01 * M33::fromAngleAxis(s[2], j.axes[2].direction);
+      const Mat33 R0 = fast::rotationAbout(j.axes[0].direction, s[0]);
+      const Mat33 R01 = s[1] == 0 ? R0 : R0 * fast::rotationAbout(j.axes[1].direction, s[1]);
+      R_FM = s[2] == 0 ? R01 : R01 * fast::rotationAbout(j.axes[2].direction, s[2]);
       // Rotation axes as carried by the rotations before them, and their
       // rates.
-      const V3 b0 = j.axes[0].direction;
-      const V3 b1 = R0 * j.axes[1].direction;
-      const V3 b2 = R01 * j.axes[2].direction;
-      const V3 w0 = b0 * sd[0];
-      const V3 b1dot = cross(w0, b1);
-      const V3 b2dot = cross(w0 + b1 * sd[1], b2);
-      const V3& t3 = j.axes[3].direction;
-      const V3& t4 = j.axes[4].direction;
-      const V3& t5 = j.axes[5].direction;
+      const Vec3 b0 = j.axes[0].direction;
+      const Vec3 b1 = R0 * j.axes[1].direction;
+      const Vec3 b2 = R01 * j.axes[2].direction;
+      const Vec3 w0 = b0 * sd[0];
+      const Vec3 b1dot = cross(w0, b1);
+      const Vec3 b2dot = cross(w0 + b1 * sd[1], b2);
+      const Vec3& t3 = j.axes[3].direction;
+      const Vec3& t4 = j.axes[4].direction;
+      const Vec3& t5 = j.axes[5].direction;
       p_FM = s[3] * t3 + s[4] * t4 + s[5] * t5;
       w_FM = w0 + b1 * sd[1] + b2 * sd[2];
       v_FM = t3 * sd[3] + t4 * sd[4] + t5 * sd[5];
@@ -231,22 +231,22 @@ void TreeDynamics::calcKinematics(const double* q, const double* qdot, const dou
     }
 
     // Into ground: F is fixed on the inboard body P, M on the outboard B.
-    const M33 R_GF = j.identityR_PF ? P.R : P.R * j.X_PF.R;
-    const V3 r_F = P.p + P.R * j.X_PF.p;
-    const V3 r_M = r_F + R_GF * p_FM;
-    const M33 R_GM = R_GF * R_FM;
+    const Mat33 R_GF = j.identityR_PF ? P.R : P.R * j.X_PF.R;
+    const Vec3 r_F = P.p + P.R * j.X_PF.p;
+    const Vec3 r_M = r_F + R_GF * p_FM;
+    const Mat33 R_GM = R_GF * R_FM;
     B.R = j.identityR_MB ? R_GM : R_GM * j.X_MB.R;
     B.p = r_M + R_GM * j.X_MB.p;
-    const V3 wRel = R_GF * w_FM;
-    const V3 vRel = R_GF * v_FM;
-    const V3 d = r_M - P.p;  // P's origin to M's origin
-    const V3 e = B.p - r_M;  // M's origin to B's origin
+    const Vec3 wRel = R_GF * w_FM;
+    const Vec3 vRel = R_GF * v_FM;
+    const Vec3 d = r_M - P.p;  // P's origin to M's origin
+    const Vec3 e = B.p - r_M;  // M's origin to B's origin
     B.w = P.w + wRel;
-    const V3 v_M = P.v + cross(P.w, d) + vRel;
+    const Vec3 v_M = P.v + cross(P.w, d) + vRel;
     B.v = v_M + cross(B.w, e);
     B.alpha = P.alpha + R_GF * wdot_FM + cross(P.w, wRel);
-    const V3 a_M = P.a + cross(P.alpha, d) + cross(P.w, cross(P.w, d)) + 2.0 * cross(P.w, vRel) +
-                   R_GF * vdot_FM;
+    const Vec3 a_M = P.a + cross(P.alpha, d) + cross(P.w, cross(P.w, d)) + 2.0 * cross(P.w, vRel) +
+                     R_GF * vdot_FM;
     B.a = a_M + cross(B.alpha, e) + cross(B.w, cross(B.w, e));
     for (int i = 0; i < nc; ++i) {
       JwB[i] = JwP[i] + R_GF * wCol[i];
@@ -256,19 +256,19 @@ void TreeDynamics::calcKinematics(const double* q, const double* qdot, const dou
 }
 
 void TreeDynamics::addInertialForces(const SimTK::Vec3& gravityVec, double* M, double* rhs) const {
-  const V3 gravity(gravityVec);
-  V3 Jc[kMaxColumns], IJw[kMaxColumns];
+  const Vec3 gravity(gravityVec);
+  Vec3 Jc[kMaxColumns], IJw[kMaxColumns];
   const int nc = ni_;
   for (size_t b = 1; b < bodies_.size(); ++b) {
     const Body& B = bodies_[b];
     if (B.mass == 0 || !B.moves) continue;  // a body at rest adds nothing
-    const V3* Jw = &jw_[b * ni_];
-    const V3* Jv = &jv_[b * ni_];
-    const V3 rho = B.R * B.massCenter;
-    const V3 a_c = B.a + cross(B.alpha, rho) + cross(B.w, cross(B.w, rho));
-    const M33 I = B.R * B.centralInertia * B.R.transpose();
-    const V3 f = B.mass * (gravity - a_c);
-    const V3 tau = -(I * B.alpha + cross(B.w, I * B.w));
+    const Vec3* Jw = &jw_[b * ni_];
+    const Vec3* Jv = &jv_[b * ni_];
+    const Vec3 rho = B.R * B.massCenter;
+    const Vec3 a_c = B.a + cross(B.alpha, rho) + cross(B.w, cross(B.w, rho));
+    const Mat33 I = B.R * B.centralInertia * transpose(B.R);
+    const Vec3 f = B.mass * (gravity - a_c);
+    const Vec3 tau = -(I * B.alpha + cross(B.w, I * B.w));
     for (int i = 0; i < nc; ++i) {
       Jc[i] = Jv[i] + cross(Jw[i], rho);
       IJw[i] = I * Jw[i];
@@ -280,12 +280,12 @@ void TreeDynamics::addInertialForces(const SimTK::Vec3& gravityVec, double* M, d
   }
 }
 
-void TreeDynamics::addPointForce(int body, const V3& x, const V3& F, double* rhs) const {
+void TreeDynamics::addPointForce(int body, const Vec3& x, const Vec3& F, double* rhs) const {
   if (body == 0) return;
-  const V3* Jw = &jw_[body * ni_];
-  const V3* Jv = &jv_[body * ni_];
+  const Vec3* Jw = &jw_[body * ni_];
+  const Vec3* Jv = &jv_[body * ni_];
   // F · (Jv + Jw × r) = F · Jv + Jw · (r × F).
-  const V3 moment = cross(x - bodies_[body].p, F);
+  const Vec3 moment = cross(x - bodies_[body].p, F);
   for (int i = 0; i < ni_; ++i) rhs[i] += dot(F, Jv[i]) + dot(Jw[i], moment);
 }
 

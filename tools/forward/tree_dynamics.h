@@ -29,8 +29,8 @@
 
 #include <Simbody.h>
 
+#include "core/kinematics/fast_math.h"
 #include "core/model/model.h"
-#include "tools/forward/small_math.h"
 
 namespace kinesim {
 
@@ -59,24 +59,24 @@ class TreeDynamics {
   void addInertialForces(const SimTK::Vec3& gravity, double* M, double* rhs) const;
 
   // Body kinematics in ground (body 0 is ground).
-  const fd::M33& getRotation(int body) const { return bodies_[body].R; }
-  const fd::V3& getOrigin(int body) const { return bodies_[body].p; }
-  fd::V3 findStationLocation(int body, const fd::V3& inBody) const {
+  const fast::Mat33& getRotation(int body) const { return bodies_[body].R; }
+  const fast::Vec3& getOrigin(int body) const { return bodies_[body].p; }
+  fast::Vec3 findStationLocation(int body, const fast::Vec3& inBody) const {
     return bodies_[body].p + bodies_[body].R * inBody;
   }
   // Velocity of the point at x (ground) fixed on the body.
-  fd::V3 calcStationVelocity(int body, const fd::V3& x) const {
-    return bodies_[body].v + fd::cross(bodies_[body].w, x - bodies_[body].p);
+  fast::Vec3 calcStationVelocity(int body, const fast::Vec3& x) const {
+    return bodies_[body].v + fast::cross(bodies_[body].w, x - bodies_[body].p);
   }
   // Adds the generalized force of force F (ground) applied at the point x
   // (ground) fixed on the body: rhs_i += F · ∂x/∂θ_i.
-  void addPointForce(int body, const fd::V3& x, const fd::V3& F, double* rhs) const;
+  void addPointForce(int body, const fast::Vec3& x, const fast::Vec3& F, double* rhs) const;
 
  private:
   struct Axis {
-    fd::V3 direction{1, 0, 0};  // unit
-    FunctionPtr function;       // null: the constant 0
-    bool constant = true;       // s never changes (null or Constant): s = value
+    fast::Vec3 direction{1, 0, 0};  // unit
+    FunctionPtr function;           // null: the constant 0
+    bool constant = true;           // s never changes (null or Constant): s = value
     double value = 0;
     int numArguments = 0;                         // arguments the function reads
     int arguments[6] = {-1, -1, -1, -1, -1, -1};  // model coordinate indices
@@ -87,8 +87,8 @@ class TreeDynamics {
   struct Joint {
     int inboard = 0;
     int outboard = 0;
-    fd::Frame X_PF;             // F in the inboard body
-    fd::Frame X_MB;             // the outboard body in M (X_BM⁻¹)
+    fast::Transform X_PF;       // F in the inboard body
+    fast::Transform X_MB;       // the outboard body in M (X_BM⁻¹)
     bool identityR_PF = false;  // OpenSim's offset frames are often unrotated
     bool identityR_MB = false;
     Axis axes[6];
@@ -99,17 +99,17 @@ class TreeDynamics {
     std::vector<int> coordinates;
     mutable std::vector<double> cachedQ;
     mutable bool cached = false;
-    mutable fd::M33 cachedR_FM;
-    mutable fd::V3 cachedP_FM;
+    mutable fast::Mat33 cachedR_FM;
+    mutable fast::Vec3 cachedP_FM;
   };
   struct Body {
     double mass = 0;
-    bool moves = false;      // some free or coupled coordinate moves it
-    fd::V3 massCenter;       // in the body
-    fd::M33 centralInertia;  // about the mass center, body axes
-    fd::M33 R;               // R_GB
-    fd::V3 p, w, v;          // origin, angular velocity, origin velocity
-    fd::V3 alpha, a;         // accelerations at θ̈ = 0
+    bool moves = false;          // some free or coupled coordinate moves it
+    fast::Vec3 massCenter;       // in the body
+    fast::Mat33 centralInertia;  // about the mass center, body axes
+    fast::Mat33 R;               // R_GB
+    fast::Vec3 p, w, v;          // origin, angular velocity, origin velocity
+    fast::Vec3 alpha, a;         // accelerations at θ̈ = 0
   };
 
   void evaluateAxis(const Axis& axis, const double* q, const double* qdot, const double* qddotBias,
@@ -121,7 +121,7 @@ class TreeDynamics {
   std::vector<Body> bodies_;   // description order, [0] ground
   // Per body, ni Jacobian columns: angular and origin-linear velocity per
   // unit θ̇_i.
-  std::vector<fd::V3> jw_, jv_;
+  std::vector<fast::Vec3> jw_, jv_;
   mutable std::vector<double> axisColumns_;  // 6 x ni scratch
 };
 

@@ -152,9 +152,11 @@ void InverseKinematicsSolver::setFrame(int row, double prescribedTime) {
     // Lab volumes are metres across: a marker a kilometre away is a damaged
     // value or wrong units, and fitting it would give a meaningless pose
     // with a finite-looking error.
+    // Compared squared: no square root on this per-frame path.
     constexpr double kFarthestPlausibleMarker = 1000;  // m
-    const double distance = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
-    if (distance > kFarthestPlausibleMarker)
+    const double squared = p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+    if (squared > kFarthestPlausibleMarker * kFarthestPlausibleMarker) {
+      const double distance = std::sqrt(squared);
       throw Error(markers_.sourcePath + ": frame " +
                   std::to_string(row < static_cast<int>(markers_.frameNumbers.size())
                                      ? markers_.frameNumbers[row]
@@ -163,6 +165,7 @@ void InverseKinematicsSolver::setFrame(int row, double prescribedTime) {
                   problem_->markers[k].name + "' is " + xml::formatNumber(distance) +
                   " m from the origin; a value this large is damaged data or wrong Units. "
                   "Fix the value, or blank it to mark the marker missing in this frame.");
+    }
     observed_[k] = SimTK::Vec3(p[0], p[1], p[2]);
   }
   objective_->setFrame(markers_.times[row], prescribedTime, observed_.data());
