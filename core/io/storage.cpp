@@ -195,7 +195,6 @@ bool readsAsHeaderLine(std::string_view raw) {
   return eq != std::string_view::npos && isKnownHeaderKey(trim(line.substr(0, eq)));
 }
 
-
 class StorageParser {
  public:
   StorageParser(std::string_view text, const std::string& path) : lines_(text), path_(path) {}
