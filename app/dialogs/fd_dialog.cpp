@@ -46,9 +46,6 @@ QString resolveAbsolute(const ForwardSettings& s, const std::string& path) {
 ForwardDynamicsDialog::ForwardDynamicsDialog(ModelDocument& document, QWidget* parent)
     : ToolDialog(document, tr("Forward Dynamics"), parent) {
   setObjectName("forwardDynamicsDialog");
-  modelLabel_ = new QLabel;
-  modelLabel_->setObjectName("modelLabel");
-  getFormLayout()->addWidget(modelLabel_);
 
   auto* tabs = new QTabWidget;
   tabs->setObjectName("tabs");
@@ -118,14 +115,7 @@ QString ForwardDynamicsDialog::getSettingsFilter() const {
 }
 
 void ForwardDynamicsDialog::updateForModel() {
-  if (!document().hasModel()) {
-    modelLabel_->setText(tr("No model open."));
-    return;
-  }
-  modelLabel_->setText(
-      tr("Model: %1").arg(QString::fromStdString(document().getModel().getName())));
-  if (outputFolder_->text().isEmpty())
-    outputFolder_->setText(QFileInfo(document().getModelPath()).absolutePath());
+  if (showModelLabel()) fillEmptyFolderWithModels(outputFolder_);
 }
 
 ForwardDynamicsDialog::InitialStateSource ForwardDynamicsDialog::getInitialStateSource() const {

@@ -32,7 +32,6 @@ class ForwardDynamicsDialog : public ToolDialog {
   // model's). Throws kinesim::Error for values that cannot run.
   ForwardSettings getSettings() const;
 
-  QLabel* getModelLabel() const { return modelLabel_; }
   QLineEdit* getControlsFileEdit() const { return controlsFile_; }
   QLineEdit* getStatesFileEdit() const { return statesFile_; }
   // Where the run starts: the states file (the model's defaults if empty),
@@ -70,7 +69,6 @@ class ForwardDynamicsDialog : public ToolDialog {
   void updateForMotion();
 
   ForwardSettings base_;
-  QLabel* modelLabel_ = nullptr;
   QLineEdit* controlsFile_ = nullptr;
   QLineEdit* statesFile_ = nullptr;
   QComboBox* initialStateSource_ = nullptr;

@@ -40,9 +40,6 @@ QString formatCutoff(double hz) { return hz > 0 ? QString::number(hz) + " Hz" : 
 InverseDynamicsDialog::InverseDynamicsDialog(ModelDocument& document, QWidget* parent)
     : ToolDialog(document, tr("Inverse Dynamics"), parent) {
   setObjectName("inverseDynamicsDialog");
-  modelLabel_ = new QLabel;
-  modelLabel_->setObjectName("modelLabel");
-  getFormLayout()->addWidget(modelLabel_);
 
   auto* input = new QGroupBox(tr("Input"));
   auto* inputForm = new QFormLayout(input);
@@ -105,14 +102,7 @@ InverseDynamicsDialog::~InverseDynamicsDialog() = default;
 QString InverseDynamicsDialog::getSettingsFilter() const { return tr("ID setup files (*.xml)"); }
 
 void InverseDynamicsDialog::updateForModel() {
-  if (!document().hasModel()) {
-    modelLabel_->setText(tr("No model open."));
-    return;
-  }
-  modelLabel_->setText(
-      tr("Model: %1").arg(QString::fromStdString(document().getModel().getName())));
-  if (outputFolder_->text().isEmpty())
-    outputFolder_->setText(QFileInfo(document().getModelPath()).absolutePath());
+  if (showModelLabel()) fillEmptyFolderWithModels(outputFolder_);
 }
 
 void InverseDynamicsDialog::showEvent(QShowEvent* event) {

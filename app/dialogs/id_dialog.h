@@ -42,7 +42,6 @@ class InverseDynamicsDialog : public ToolDialog {
   // "none".
   std::vector<double> getComparedCutoffs() const;
 
-  QLabel* getModelLabel() const { return modelLabel_; }
   QLineEdit* getMotionFileEdit() const { return motionFile_; }
   QCheckBox* getFilterBox() const { return filter_; }
   QDoubleSpinBox* getCutoffBox() const { return cutoff_; }
@@ -73,7 +72,6 @@ class InverseDynamicsDialog : public ToolDialog {
   void fillTimeRangeFromMotion();
 
   InverseDynamicsSettings base_;
-  QLabel* modelLabel_ = nullptr;
   QLineEdit* motionFile_ = nullptr;
   QCheckBox* filter_ = nullptr;
   QDoubleSpinBox* cutoff_ = nullptr;

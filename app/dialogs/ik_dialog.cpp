@@ -49,9 +49,6 @@ const char* const kValueTypes[] = {"default_value", "manual_value", "from_file"}
 InverseKinematicsDialog::InverseKinematicsDialog(ModelDocument& document, QWidget* parent)
     : ToolDialog(document, tr("Inverse Kinematics"), parent) {
   setObjectName("inverseKinematicsDialog");
-  modelLabel_ = new QLabel;
-  modelLabel_->setObjectName("modelLabel");
-  getFormLayout()->addWidget(modelLabel_);
 
   auto* trial = new QGroupBox(tr("IK trial"));
   auto* trialForm = new QFormLayout(trial);
@@ -97,14 +94,11 @@ QString InverseKinematicsDialog::getSettingsFilter() const { return tr("IK setup
 
 void InverseKinematicsDialog::updateForModel() {
   solved_.reset();  // it solved another model
-  if (!document().hasModel()) {
-    modelLabel_->setText(tr("No model open."));
+  if (!showModelLabel(document().hasModel()
+                          ? tr(" (%1 markers)").arg(document().getModel().getNumMarkers())
+                          : QString()))
     return;
-  }
   const Model& model = document().getModel();
-  modelLabel_->setText(tr("Model: %1 (%2 markers)")
-                           .arg(QString::fromStdString(model.getName()))
-                           .arg(model.getNumMarkers()));
   if (base_.tasks.empty() && tasks_->rowCount() == 0) {
     std::vector<IKTask> tasks;
     for (const MarkerDescription& m : model.getDescription().markers) {

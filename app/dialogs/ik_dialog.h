@@ -44,7 +44,6 @@ class InverseKinematicsDialog : public ToolDialog {
   // when the model has none of the tasks' markers or a value is invalid.
   InverseKinematicsSettings getSettings() const;
 
-  QLabel* getModelLabel() const { return modelLabel_; }
   QLineEdit* getMarkerFileEdit() const { return markerFile_; }
   QLineEdit* getCoordinateFileEdit() const { return coordinateFile_; }
   QDoubleSpinBox* getStartTimeBox() const { return startTime_; }
@@ -86,7 +85,6 @@ class InverseKinematicsDialog : public ToolDialog {
 
   // Settings not in the form (name, constraint weight, accuracy, ...).
   InverseKinematicsSettings base_;
-  QLabel* modelLabel_ = nullptr;
   QLineEdit* markerFile_ = nullptr;
   QLineEdit* coordinateFile_ = nullptr;
   QDoubleSpinBox* startTime_ = nullptr;

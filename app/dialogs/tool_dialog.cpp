@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QLineEdit>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QVBoxLayout>
@@ -23,6 +24,9 @@ ToolDialog::ToolDialog(ModelDocument& document, const QString& title, QWidget* p
   auto* layout = new QVBoxLayout(this);
   form_ = new QVBoxLayout;
   layout->addLayout(form_, 1);
+  modelLabel_ = new QLabel;
+  modelLabel_->setObjectName("modelLabel");
+  form_->addWidget(modelLabel_);
 
   progress_ = new QProgressBar;
   progress_->setObjectName("progress");
@@ -145,6 +149,21 @@ QString ToolDialog::getStartFolder() const {
   if (!settingsPath_.isEmpty()) return QFileInfo(settingsPath_).absolutePath();
   if (document_.hasModel()) return QFileInfo(document_.getModelPath()).absolutePath();
   return QString();
+}
+
+bool ToolDialog::showModelLabel(const QString& details) {
+  if (!document_.hasModel()) {
+    modelLabel_->setText(tr("No model open."));
+    return false;
+  }
+  modelLabel_->setText(
+      tr("Model: %1%2").arg(QString::fromStdString(document_.getModel().getName()), details));
+  return true;
+}
+
+void ToolDialog::fillEmptyFolderWithModels(QLineEdit* folder) {
+  if (folder->text().isEmpty() && document_.hasModel())
+    folder->setText(QFileInfo(document_.getModelPath()).absolutePath());
 }
 
 void ToolDialog::chooseAndLoad() {

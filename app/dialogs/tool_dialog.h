@@ -11,6 +11,7 @@
 #include "app/dialogs/tool_runner.h"
 
 class QLabel;
+class QLineEdit;
 class QProgressBar;
 class QPushButton;
 class QVBoxLayout;
@@ -42,6 +43,7 @@ class ToolDialog : public QDialog {
   QPushButton* getCloseButton() const { return closeButton_; }
   QProgressBar* getProgressBar() const { return progress_; }
   QLabel* getStatusLabel() const { return status_; }
+  QLabel* getModelLabel() const { return modelLabel_; }
 
  signals:
   // After a run ended (any outcome) and its results were taken in.
@@ -64,6 +66,11 @@ class ToolDialog : public QDialog {
   ModelDocument& document() { return document_; }
   QVBoxLayout* getFormLayout() const { return form_; }
   void setStatus(const QString& text, bool error = false);
+  // The label above the form: "Model: <name><details>", or "No model open."
+  // Returns whether a model is open.
+  bool showModelLabel(const QString& details = QString());
+  // An empty output folder becomes the model's folder (OpenSim's default).
+  void fillEmptyFolderWithModels(QLineEdit* folder);
   // The folder Load/Save Settings start in: the last setup's or the model's.
   QString getStartFolder() const;
   QString getSettingsPath() const { return settingsPath_; }
@@ -78,6 +85,7 @@ class ToolDialog : public QDialog {
   ModelDocument& document_;
   ToolRunner* runner_ = nullptr;
   QVBoxLayout* form_ = nullptr;
+  QLabel* modelLabel_ = nullptr;
   QPushButton* loadButton_ = nullptr;
   QPushButton* saveButton_ = nullptr;
   QPushButton* runButton_ = nullptr;
