@@ -260,13 +260,15 @@ void InverseKinematicsDialog::takeResults(ToolOutcome outcome) {
   if (outcome != ToolOutcome::Succeeded || !data) return;
   results_ = std::make_unique<InverseKinematicsResults>(data->results);
   solved_ = data;
-  const QString output = QString::fromStdString(data->settings.outputMotionFile);
-  loadResultMotion(output.isEmpty() ? tr("Inverse kinematics result") : output);
-  if (!output.isEmpty()) log::info("Wrote " + data->settings.getOutputMotionPath() + ".");
+  loadResultMotion(data->settings);
+  if (!data->settings.outputMotionFile.empty())
+    log::info("Wrote " + data->settings.getOutputMotionPath() + ".");
   emit resultsUpdated();
 }
 
-void InverseKinematicsDialog::loadResultMotion(const QString& name) {
+void InverseKinematicsDialog::loadResultMotion(const InverseKinematicsSettings& settings) {
+  const QString output = QString::fromStdString(settings.outputMotionFile);
+  const QString name = output.isEmpty() ? tr("Inverse kinematics result") : output;
   QString error;
   if (!document().setMotion(results_->coordinates, name, &error))
     throw Error("Inverse Kinematics: the result motion could not be shown: " + error.toStdString());
@@ -322,7 +324,9 @@ bool InverseKinematicsDialog::resolveLive() {
     results->coordinates = makeIKCoordinatesTable(solver.getModel(), results->solution);
     results->markerErrors = makeIKMarkerErrorsTable(results->solution);
     results_ = std::move(results);
-    loadResultMotion(tr("Inverse kinematics (live)"));
+    // Under the run's name: the viewer's motion and the plotted curves of
+    // that motion follow each edit.
+    loadResultMotion(s);
   } catch (const std::exception& e) {
     setStatus(QString::fromStdString(e.what()), true);
     log::error(e.what());

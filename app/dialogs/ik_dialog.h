@@ -81,7 +81,7 @@ class InverseKinematicsDialog : public ToolDialog {
   std::vector<IKTask> readTaskTable() const;
   void fillTimeRangeFromMarkers();
   void onTaskEdited(int row, int column);
-  void loadResultMotion(const QString& name);
+  void loadResultMotion(const InverseKinematicsSettings& settings);
 
   // Settings not in the form (name, constraint weight, accuracy, ...).
   InverseKinematicsSettings base_;

@@ -267,10 +267,15 @@ void PlotterWindow::setDocument(ModelDocument* document) {
 // tool's result) is one of the tables to plot, under the viewer's name for it.
 void PlotterWindow::addDocumentMotion() {
   if (!document_ || !document_->hasMotion()) return;
-  // The file name, as the main window names the tools' tables: a tool's
-  // result motion is then one table, not two.
+  addTable(getDocumentMotionTableName(), *document_->getMotion());
+}
+
+// The file name, as the main window names the tools' tables: a tool's
+// result motion is then one table, not two.
+QString PlotterWindow::getDocumentMotionTableName() const {
+  if (!document_ || !document_->hasMotion()) return QString();
   const QString name = QFileInfo(document_->getMotionName()).fileName();
-  addTable(name.isEmpty() ? tr("Loaded motion") : name, *document_->getMotion());
+  return name.isEmpty() ? tr("Loaded motion") : name;
 }
 
 void PlotterWindow::refreshModelControls() {

@@ -60,6 +60,9 @@ class PlotterWindow : public QMainWindow {
   bool loadTableFile(const QString& path, QString* error);
   QStringList getTableNames() const;
   const Table* findTable(const QString& name) const;
+  // The name the viewer's motion has among the tables (its file name); empty
+  // without a document motion.
+  QString getDocumentMotionTableName() const;
 
   // Adds one curve per y column of a table against xColumn ("time" for the
   // table's time). Returns the number of curves added (0 and `error` set if

@@ -369,19 +369,16 @@ void MainWindow::connectDialogResults(InverseKinematicsDialog* ik) {
   connect(ik, &InverseKinematicsDialog::resultsUpdated, this, [this, ik] {
     const InverseKinematicsResults* r = ik->getResults();
     if (!r) return;
-    std::string path;
-    try {
-      path = ik->getSettings().getOutputMotionPath();
-    } catch (const std::exception&) {
-      // The form changed since: the generic name.
-    }
-    const QString name = getTableName(path, QStringLiteral("inverse_kinematics"));
+    // The motion reaches the plotter through the document (the dialog shows
+    // it in the viewer first, and the plotter follows the document's motion,
+    // named by its file); its per-frame errors are added here under that
+    // name, whether or not the setup writes them to a file.
     PlotterWindow* p = ensurePlotter();
-    p->addTable(name, r->coordinates);
-    // Per-frame errors, whether or not the setup writes them to a file.
-    p->addTable(name + " marker errors", r->markerErrors.getNumColumns() > 0
-                                             ? r->markerErrors
-                                             : makeIKMarkerErrorsTable(r->solution));
+    const QString motion = p->getDocumentMotionTableName();
+    p->addTable(
+        (motion.isEmpty() ? QStringLiteral("inverse_kinematics") : motion) + " marker errors",
+        r->markerErrors.getNumColumns() > 0 ? r->markerErrors
+                                            : makeIKMarkerErrorsTable(r->solution));
   });
 }
 

@@ -239,6 +239,13 @@ TEST_F(MainWindowTest, ToolResultsReachThePlotterWithTheToolsNumbers) {
   ASSERT_NE(errors, nullptr);
   EXPECT_NE(errors->getValue(0, rmsColumn), rmsBefore);
   EXPECT_EQ(errors->getValue(0, rmsColumn), ik->getResults()->solution.frames[0].rmsError);
+  // The motion too, in the same table (the viewer's motion keeps the run's
+  // name): no second table for the re-solved motion.
+  coords = plotter->findTable("short_ik.mot");
+  ASSERT_NE(coords, nullptr);
+  expectSameTable(*coords, ik->getResults()->coordinates, "IK coordinates after the edit");
+  EXPECT_EQ(plotter->getTableNames(),
+            QStringList({"short_ik.mot", "short_ik.mot marker errors"}));
   ik->getLiveUpdateBox()->setChecked(false);
 
   // ID with Compare cutoffs on the IK motion: every result, and the knee
