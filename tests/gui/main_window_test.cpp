@@ -244,8 +244,7 @@ TEST_F(MainWindowTest, ToolResultsReachThePlotterWithTheToolsNumbers) {
   coords = plotter->findTable("short_ik.mot");
   ASSERT_NE(coords, nullptr);
   expectSameTable(*coords, ik->getResults()->coordinates, "IK coordinates after the edit");
-  EXPECT_EQ(plotter->getTableNames(),
-            QStringList({"short_ik.mot", "short_ik.mot marker errors"}));
+  EXPECT_EQ(plotter->getTableNames(), QStringList({"short_ik.mot", "short_ik.mot marker errors"}));
   ik->getLiveUpdateBox()->setChecked(false);
 
   // ID with Compare cutoffs on the IK motion: every result, and the knee
