@@ -9,8 +9,9 @@ function(kinesim_tool_library name dir)
   target_link_libraries(${name} PUBLIC kinesim_tool_common ${ARGN} PRIVATE kinesim_warnings)
 endfunction()
 
-# What every tool shares: progress/cancel, setup-file dispatch.
-add_library(kinesim_tool_common STATIC setup_file.cpp)
+# What every tool shares: progress/cancel, setup-file dispatch, external loads
+# (inverse and forward dynamics).
+add_library(kinesim_tool_common STATIC setup_file.cpp external_loads.cpp)
 target_include_directories(kinesim_tool_common PUBLIC "${KINESIM_SOURCE_DIR}")
 target_link_libraries(kinesim_tool_common PUBLIC kinesim_core PRIVATE kinesim_warnings)
 

@@ -5,7 +5,7 @@
 #include "core/io/storage.h"
 #include "core/model/model.h"
 #include "fuzz/fuzz_support.h"
-#include "tools/id/external_loads.h"
+#include "tools/external_loads.h"
 #include "tools/id/id_settings.h"
 
 namespace kinesim::fuzz {

@@ -33,8 +33,8 @@
 #include "tools/forward/forward_settings.h"
 #endif
 #if HAVE_KINESIM_TOOL_ID
+#include "tools/external_loads.h"
 #include "tools/id/coordinate_motion.h"
-#include "tools/id/external_loads.h"
 #include "tools/id/id_settings.h"
 #endif
 

@@ -21,7 +21,7 @@
 #include "support/test_paths.h"
 
 #if HAVE_KINESIM_TOOL_ID
-#include "tools/id/external_loads.h"
+#include "tools/external_loads.h"
 #include "tools/id/id_settings.h"
 #endif
 #if HAVE_KINESIM_TOOL_IK

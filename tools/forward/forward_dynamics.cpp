@@ -3,12 +3,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "core/error.h"
 #include "core/io/storage.h"
 #include "core/io/xml.h"
 #include "core/log.h"
 #include "core/model/osim_reader.h"
+#include "tools/external_loads.h"
 #include "tools/forward/actuator_controls.h"
 #include "tools/forward/forward_model_check.h"
 #include "tools/forward/forward_system.h"
@@ -31,8 +33,6 @@ void checkSupportedSettings(const ForwardSettings& s) {
     throw Error(where +
                 ": force_set_files / replace_force_set are not supported yet; add the actuators "
                 "to the model file instead.");
-  if (!s.externalLoadsFile.empty())
-    throw Error(where + ": external_loads_file is not supported by Kinesim's forward tool yet.");
   if (s.useSpecifiedDt) throw Error(where + ": use_specified_dt is not supported; leave it false.");
   if (!s.unsupportedControllers.empty()) {
     std::string list;
@@ -135,8 +135,22 @@ ForwardResults run(const ForwardSettings& settings, Model& model, const Progress
   controls.warnOutOfRange(t0, tf);
   const SimTK::State projected =
       projectInitialState(model, init.state, settings.integratorErrorTolerance);
-  std::unique_ptr<ForwardSystem> system =
-      makeForwardSystem(model, controls, projected, settings.formulation);
+  std::optional<ExternalLoads> loads;
+  std::string loadsPath;
+  if (!settings.externalLoadsFile.empty() && settings.externalLoadsFile != "Unassigned") {
+    loadsPath = settings.resolvePath(settings.externalLoadsFile);
+    loads.emplace(loadExternalLoads(model, loadsPath));
+    log::info("Applying " + std::to_string(loads->getNumForces()) + " external force(s) from " +
+              loadsPath + ".");
+  }
+  std::unique_ptr<ForwardSystem> system;
+  try {
+    system = makeForwardSystem(model, controls, projected, settings.formulation,
+                               loads ? &*loads : nullptr);
+  } catch (const Error& e) {
+    if (!loads) throw;
+    throw Error(loadsPath + ": " + e.what());
+  }
 
   ForwardResults results;
   results.formulation = system->getFormulation();

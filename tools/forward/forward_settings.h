@@ -64,7 +64,7 @@ struct ForwardSettings {
   std::vector<std::string> unsupportedControllers;
   // Analyses in the file's AnalysisSet (not run; reported; not written back).
   std::vector<std::string> analyses;
-  std::string externalLoadsFile;  // not supported: run() refuses a non-empty one
+  std::string externalLoadsFile;  // ExternalLoads XML; free-coordinate formulation only
   std::string statesFile;
   bool useSpecifiedDt = false;  // not supported: run() refuses it
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.h"
 #include "core/log.h"
 #include "tools/forward/independent_dynamics.h"
 #include "tools/forward/independent_system.h"
@@ -34,8 +35,8 @@ class IndependentOde : public cvode::OdeSystem {
 class IndependentForwardSystem : public ForwardSystem {
  public:
   IndependentForwardSystem(const Model& model, const ActuatorControls& controls,
-                           const SimTK::State& initial)
-      : layout_(model), dynamics_(model, &controls), system_(dynamics_) {
+                           const SimTK::State& initial, const ExternalLoads* loads)
+      : layout_(model), dynamics_(model, &controls, {}, loads), system_(dynamics_) {
     std::vector<double> y(dynamics_.getSize());
     dynamics_.initializeFrom(initial, y.data());
     initial_ = system_.makeState(initial.getTime(), y.data());
@@ -175,12 +176,24 @@ std::string ForwardSystem::explainDerivativeFailure(double, const double*) { ret
 
 std::unique_ptr<ForwardSystem> makeForwardSystem(Model& model, const ActuatorControls& controls,
                                                  const SimTK::State& initial,
-                                                 ForwardFormulation formulation) {
+                                                 ForwardFormulation formulation,
+                                                 const ExternalLoads* loads) {
   const ActuatorControls* c = &controls;
   model.setControlFunction([c](int actuator, double t) { return c->calcControl(actuator, t); });
+  const bool hasLoads = loads && loads->getNumForces() > 0;
+  if (hasLoads && formulation == ForwardFormulation::Full)
+    throw Error(
+        "external loads are applied by the free-coordinate formulation only; remove "
+        "<formulation>full</formulation> (Kinesim's setting) to run with them.");
   if (formulation == ForwardFormulation::Independent) {
     const std::string why = IndependentDynamics::findUnsupportedReason(model);
-    if (why.empty()) return std::make_unique<IndependentForwardSystem>(model, controls, initial);
+    if (why.empty())
+      return std::make_unique<IndependentForwardSystem>(model, controls, initial, loads);
+    if (hasLoads)
+      throw Error(
+          "external loads are applied by the free-coordinate formulation only, and it cannot "
+          "run this model because " +
+          why + ".");
     log::info(
         "Integrating every coordinate with Simbody's constraint projection (the full "
         "formulation): the free-coordinate one cannot run this model because " +

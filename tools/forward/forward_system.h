@@ -18,6 +18,7 @@
 
 #include "core/cvode/ode_system.h"
 #include "core/model/model.h"
+#include "tools/external_loads.h"
 #include "tools/forward/actuator_controls.h"
 #include "tools/forward/forward_settings.h"
 #include "tools/forward/state_layout.h"
@@ -56,9 +57,13 @@ class ForwardSystem {
 // MultibodySystem already projected onto the constraints. The model's
 // control function is set to `controls`. Independent falls back to Full
 // (with an info message) when the model needs it (IndependentDynamics::
-// findUnsupportedReason). model and controls must outlive the result.
+// findUnsupportedReason). External loads (may be null) are applied by the
+// free-coordinate formulation only: with loads, a model or a request that
+// needs the full one is refused with the reason. model, controls and loads
+// must outlive the result.
 std::unique_ptr<ForwardSystem> makeForwardSystem(Model& model, const ActuatorControls& controls,
                                                  const SimTK::State& initial,
-                                                 ForwardFormulation formulation);
+                                                 ForwardFormulation formulation,
+                                                 const ExternalLoads* loads = nullptr);
 
 }  // namespace kinesim

@@ -70,9 +70,11 @@ std::string IndependentDynamics::findUnsupportedReason(const Model& model) {
 }
 
 IndependentDynamics::IndependentDynamics(const Model& model, const ActuatorControls* controls,
-                                         const IndependentDynamicsOptions& options)
+                                         const IndependentDynamicsOptions& options,
+                                         const ExternalLoads* loads)
     : model_(model),
       controls_(controls),
+      loads_(loads),
       layout_(model),
       elimination_(model.getDescription()),
       ni_(elimination_.getNumIndependent()),
@@ -172,10 +174,31 @@ void IndependentDynamics::calcDerivative(double t, const double* y, double* ydot
     for (int i = 0; i < ni_; ++i) rhs[i] += force * C[ca.coordinate * ni_ + i];
   }
 
+  if (loads_) addExternalLoads(t, rhs);
+
   for (int i = 0; i < ni_; ++i) ydot[i] = thetaDot[i];
   singular_ = ni_ > 0 ? solveSymmetricPositiveDefinite(ni_, M_.data(), rhs) : -1;
   if (singular_ >= 0) std::fill(rhs, rhs + ni_, std::numeric_limits<double>::quiet_NaN());
   for (int i = 0; i < ni_; ++i) ydot[ni_ + i] = rhs[i];
+}
+
+// As ExternalLoads::addInBodyForces does with Simbody's bodies: the force
+// and torque are given in force_expressed_in_body, the point in
+// point_expressed_in_body (the applied body's origin if there is none).
+void IndependentDynamics::addExternalLoads(double t, double* rhs) const {
+  for (int k = 0; k < loads_->getNumForces(); ++k) {
+    const ExternalLoadApplication& a = loads_->getApplication(k);
+    const fast::Mat33& R_GF = tree_.getRotation(a.forceFrame);
+    if (a.hasForce) {
+      const fast::Vec3 force = R_GF * fast::Vec3(loads_->getForceAtTime(k, t));
+      const fast::Vec3 x = a.hasPoint ? tree_.findStationLocation(
+                                            a.pointFrame, fast::Vec3(loads_->getPointAtTime(k, t)))
+                                      : tree_.getOrigin(a.body);
+      tree_.addPointForce(a.body, x, force, rhs);
+    }
+    if (a.hasTorque)
+      tree_.addBodyTorque(a.body, R_GF * fast::Vec3(loads_->getTorqueAtTime(k, t)), rhs);
+  }
 }
 
 void IndependentDynamics::initializeFrom(const SimTK::State& s, double* y) {

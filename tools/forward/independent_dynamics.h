@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "core/model/model.h"
+#include "tools/external_loads.h"
 #include "tools/forward/actuator_controls.h"
 #include "tools/forward/coordinate_elimination.h"
 #include "tools/forward/path_evaluator.h"
@@ -40,9 +41,11 @@ class IndependentDynamics {
   // wrap, more than 32 free coordinates.
   static std::string findUnsupportedReason(const Model& model);
 
-  // controls may be null (every control 0); it must outlive this object.
+  // controls may be null (every control 0), loads null (none); both must
+  // outlive this object.
   IndependentDynamics(const Model& model, const ActuatorControls* controls,
-                      const IndependentDynamicsOptions& options = {});
+                      const IndependentDynamicsOptions& options = {},
+                      const ExternalLoads* loads = nullptr);
 
   int getNumIndependent() const { return ni_; }
   int getNumMuscles() const { return nm_; }
@@ -65,6 +68,7 @@ class IndependentDynamics {
   void calcStateValues(const double* y, double* values) const;
 
  private:
+  void addExternalLoads(double t, double* rhs) const;
   struct MuscleTerm {
     int muscle = -1;    // description index
     int actuator = -1;  // model actuator index (its control)
@@ -85,6 +89,7 @@ class IndependentDynamics {
 
   const Model& model_;
   const ActuatorControls* controls_;
+  const ExternalLoads* loads_ = nullptr;
   StateLayout layout_;
   CoordinateElimination elimination_;
   int ni_ = 0;

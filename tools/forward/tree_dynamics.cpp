@@ -289,4 +289,10 @@ void TreeDynamics::addPointForce(int body, const Vec3& x, const Vec3& F, double*
   for (int i = 0; i < ni_; ++i) rhs[i] += dot(F, Jv[i]) + dot(Jw[i], moment);
 }
 
+void TreeDynamics::addBodyTorque(int body, const Vec3& T, double* rhs) const {
+  if (body == 0) return;
+  const Vec3* Jw = &jw_[body * ni_];
+  for (int i = 0; i < ni_; ++i) rhs[i] += dot(Jw[i], T);
+}
+
 }  // namespace kinesim

@@ -71,6 +71,9 @@ class TreeDynamics {
   // Adds the generalized force of force F (ground) applied at the point x
   // (ground) fixed on the body: rhs_i += F · ∂x/∂θ_i.
   void addPointForce(int body, const fast::Vec3& x, const fast::Vec3& F, double* rhs) const;
+  // Adds the generalized force of the torque T (ground) on the body:
+  // rhs_i += T · ∂ω/∂θ̇_i.
+  void addBodyTorque(int body, const fast::Vec3& T, double* rhs) const;
 
  private:
   struct Axis {

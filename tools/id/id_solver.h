@@ -16,7 +16,7 @@
 #include <Simbody.h>
 
 #include "core/model/model.h"
-#include "tools/id/external_loads.h"
+#include "tools/external_loads.h"
 #include "tools/id/force_selection.h"
 #include "tools/id/inertia_correction.h"
 

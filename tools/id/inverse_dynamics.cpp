@@ -9,9 +9,9 @@
 #include "core/io/xml.h"
 #include "core/log.h"
 #include "core/model/osim_reader.h"
+#include "tools/external_loads.h"
 #include "tools/id/body_forces.h"
 #include "tools/id/coordinate_motion.h"
-#include "tools/id/external_loads.h"
 #include "tools/id/force_selection.h"
 
 namespace kinesim {

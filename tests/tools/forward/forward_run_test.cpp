@@ -3,6 +3,7 @@
 // progress in simulated time, reporting intervals, OpenSim's file layout.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -275,6 +276,37 @@ namespace {
 // the run ends, so a second run on the same model (the excitation editor
 // re-simulates on every edit) gives the same numbers as the first and never
 // sees the first run's controls after they are gone.
+// external_loads_file: the loads change the motion (the knee angle at 0.2 s
+// by more than a milliradian; it is -0.19 rad with them, -0.73 without), and
+// the full formulation, which
+// does not apply them, refuses them with the file named and leaves earlier
+// results untouched.
+TEST(ForwardRun, ExternalLoadsChangeTheMotionAndTheFullFormulationRefusesThem) {
+  ForwardSettings s = prepareRun("external_loads");
+  s.finalTime = 0.2;
+  const ForwardResults without = run(s);
+  for (const char* f : {"leg39_loads.xml", "leg39_loads.mot"})
+    fs::copy_file(test::getForwardDataPath(f), s.getResultsDirectory() + "/" + f);
+  s.externalLoadsFile = "leg39_loads.xml";
+  const ForwardResults with = run(s);
+  const int knee = with.states.findColumnIndex("/jointset/knee_r/knee_angle_r/value");
+  ASSERT_GE(knee, 0);
+  const double a = with.states.getValue(with.states.getNumRows() - 1, knee);
+  const double b = without.states.getValue(without.states.getNumRows() - 1, knee);
+  std::printf("knee at 0.2 s: %.6f rad with the loads, %.6f without\n", a, b);
+  EXPECT_GT(std::fabs(a - b), 1e-3);
+
+  ForwardSettings full = prepareRun("external_loads_full");
+  for (const char* f : {"leg39_loads.xml", "leg39_loads.mot"})
+    fs::copy_file(test::getForwardDataPath(f), full.getResultsDirectory() + "/" + f);
+  full.externalLoadsFile = "leg39_loads.xml";
+  full.formulation = ForwardFormulation::Full;
+  const std::string message = runExpectingError(full);
+  EXPECT_NE(message.find("leg39_loads.xml"), std::string::npos) << message;
+  EXPECT_NE(message.find("free-coordinate formulation only"), std::string::npos) << message;
+  expectEarlierResultsUntouched(full);
+}
+
 TEST(ForwardRun, RunsOnOneModelAreIndependent) {
   ForwardSettings s = prepareRun("same_model");
   s.finalTime = 0.1;

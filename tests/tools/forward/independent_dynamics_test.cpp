@@ -20,12 +20,16 @@ struct Comparison {
   double worstMuscle = 0;
 };
 
-// Random free-coordinate states around the swing's, Simbody vs ours.
+// Random free-coordinate states around the swing's, Simbody vs ours. With
+// external loads, Simbody's side adds them to its own forces
+// (ExternalLoads::addInBodyForces, as inverse dynamics applies them) and
+// solves its constrained accelerations with them.
 Comparison compareAtRandomStates(Model& model, int samples, unsigned seed,
-                                 const ActuatorControls* controls) {
+                                 const ActuatorControls* controls,
+                                 const ExternalLoads* loads = nullptr) {
   IndependentDynamicsOptions options;
   options.useBuiltInertia = true;
-  IndependentDynamics dyn(model, controls, options);
+  IndependentDynamics dyn(model, controls, options, loads);
   const CoordinateElimination& elim = dyn.getElimination();
   const int ni = dyn.getNumIndependent();
   const int n = dyn.getSize();
@@ -61,10 +65,20 @@ Comparison compareAtRandomStates(Model& model, int samples, unsigned seed,
       model.setFiberLength(s, mu, y[2 * ni + 2 * mu + 1]);
     }
     model.getSystem().realize(s, SimTK::Stage::Acceleration);
+    SimTK::Vector udot = s.getUDot();
+    if (loads) {
+      SimTK::Vector_<SimTK::SpatialVec> bodyForces =
+          model.getSystem().getRigidBodyForces(s, SimTK::Stage::Dynamics);
+      loads->addInBodyForces(s, bodyForces);
+      SimTK::Vector_<SimTK::SpatialVec> A_GB;
+      model.getMatter().calcAcceleration(
+          s, model.getSystem().getMobilityForces(s, SimTK::Stage::Dynamics), bodyForces, udot,
+          A_GB);
+    }
     dyn.calcDerivative(t, y.data(), ydot.data());
     for (int i = 0; i < ni; ++i) {
       const int coord = elim.getIndependentCoordinates()[i];
-      const double simbody = s.getUDot()[model.getCoordinateUIndex(coord)];
+      const double simbody = udot[model.getCoordinateUIndex(coord)];
       const double d = std::fabs(ydot[ni + i] - simbody) / std::max(1.0, std::fabs(simbody));
       EXPECT_LT(d, 1e-8) << model.getDescription().coordinates[coord].name << " sample " << k
                          << ": ours " << ydot[ni + i] << ", Simbody " << simbody;
@@ -108,6 +122,36 @@ TEST(IndependentDynamics, FreePelvisLeg39MatchesSimbodysConstrainedSystem) {
   const Comparison cmp = compareAtRandomStates(*model, 40, 11, nullptr);
   std::printf("free-pelvis leg39: worst acceleration difference %.3g, muscle derivatives %.3g\n",
               cmp.worstAcceleration, cmp.worstMuscle);
+}
+
+// External loads in all three ways of giving frames (tests/data/forward/
+// leg39_loads.xml: a ground-frame force at a tibia point, a torque on the
+// femur given in the calcaneus, a calcaneus-frame force at a ground point),
+// against Simbody with the same loads.
+TEST(IndependentDynamics, ExternalLoadsMatchSimbodyWithTheSameLoads) {
+  for (const bool freePelvis : {false, true}) {
+    const auto model = freePelvis ? test::loadFreeLeg39() : test::loadLockedLeg39();
+    const ExternalLoads loads =
+        loadExternalLoads(*model, test::getForwardDataPath("leg39_loads.xml"));
+    ASSERT_EQ(loads.getNumForces(), 3);
+    const Comparison cmp = compareAtRandomStates(*model, 40, 13, nullptr, &loads);
+    std::printf("%s leg39 with external loads: worst acceleration difference %.3g\n",
+                freePelvis ? "free-pelvis" : "locked", cmp.worstAcceleration);
+  }
+  // And they matter: without them the accelerations differ.
+  const auto model = test::loadLockedLeg39();
+  const ExternalLoads loads =
+      loadExternalLoads(*model, test::getForwardDataPath("leg39_loads.xml"));
+  IndependentDynamics with(*model, nullptr, {}, &loads), without(*model, nullptr);
+  std::vector<double> y(with.getSize()), a(y.size()), b(y.size());
+  with.initializeFrom(model->getDefaultState(), y.data());
+  with.calcDerivative(0.5, y.data(), a.data());
+  without.calcDerivative(0.5, y.data(), b.data());
+  double largest = 0;
+  for (int i = 0; i < with.getNumIndependent(); ++i)
+    largest = std::max(
+        largest, std::fabs(a[with.getNumIndependent() + i] - b[with.getNumIndependent() + i]));
+  EXPECT_GT(largest, 1.0);  // rad/s², from tens of newtons on a leg
 }
 
 TEST(IndependentDynamics, CholeskySolvesASmallSystem) {

@@ -1,11 +1,11 @@
-#include "tools/id/external_loads.h"
+#include "tools/external_loads.h"
 
 #include <gtest/gtest.h>
 
 #include "core/error.h"
 #include "core/io/storage.h"
-#include "id_test_util.h"
 #include "support/test_paths.h"
+#include "tools/id/id_test_util.h"
 
 namespace kinesim {
 namespace {

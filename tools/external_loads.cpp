@@ -1,4 +1,4 @@
-#include "tools/id/external_loads.h"
+#include "tools/external_loads.h"
 
 #include <cmath>
 
@@ -74,9 +74,9 @@ std::string describeForce(const ExternalLoadsDescription& d, const ExternalForce
   return formatLocation(d.sourcePath, f.xmlLine) + ": <ExternalForce> '" + f.name + "'";
 }
 
-SimTK::MobilizedBodyIndex findBody(const Model& model, const ExternalLoadsDescription& d,
-                                   const ExternalForceDescription& f, const std::string& name,
-                                   const char* role) {
+// The model body index (ModelDescription::bodies) of a named body.
+int findBody(const Model& model, const ExternalLoadsDescription& d,
+             const ExternalForceDescription& f, const std::string& name, const char* role) {
   std::string bare = name;
   if (bare == "/ground") bare = "ground";
   if (bare.rfind("/bodyset/", 0) == 0) bare = bare.substr(9);
@@ -87,7 +87,7 @@ SimTK::MobilizedBodyIndex findBody(const Model& model, const ExternalLoadsDescri
     throw Error(describeForce(d, f) + ": " + role + " '" + name + "' is not a body of model '" +
                 model.getName() + "'. Bodies:" + names + ".");
   }
-  return model.getMobilizedBodyIndex(body);
+  return body;
 }
 
 // The three data columns whose labels start with the identifier.
@@ -161,13 +161,20 @@ ExternalLoads::ExternalLoads(const Model& model, const ExternalLoadsDescription&
     }
     BoundForce b;
     b.name = f.name;
-    b.body = findBody(model, d, f, f.appliedToBody, "applied_to_body");
-    b.forceFrame = findBody(model, d, f, f.forceExpressedInBody, "force_expressed_in_body");
-    b.hasForce = isGiven(f.forceIdentifier);
-    b.hasPoint = b.hasForce && isGiven(f.pointIdentifier);
-    b.hasTorque = isGiven(f.torqueIdentifier);
-    if (b.hasPoint)
-      b.pointFrame = findBody(model, d, f, f.pointExpressedInBody, "point_expressed_in_body");
+    ExternalLoadApplication& w = b.where;
+    w.body = findBody(model, d, f, f.appliedToBody, "applied_to_body");
+    w.forceFrame = findBody(model, d, f, f.forceExpressedInBody, "force_expressed_in_body");
+    w.hasForce = isGiven(f.forceIdentifier);
+    w.hasPoint = w.hasForce && isGiven(f.pointIdentifier);
+    w.hasTorque = isGiven(f.torqueIdentifier);
+    if (w.hasPoint)
+      w.pointFrame = findBody(model, d, f, f.pointExpressedInBody, "point_expressed_in_body");
+    b.body = model.getMobilizedBodyIndex(w.body);
+    b.forceFrame = model.getMobilizedBodyIndex(w.forceFrame);
+    b.pointFrame = model.getMobilizedBodyIndex(w.pointFrame);
+    b.hasForce = w.hasForce;
+    b.hasPoint = w.hasPoint;
+    b.hasTorque = w.hasTorque;
     std::vector<int> used;
     std::array<int, 3> forceCols{}, pointCols{}, torqueCols{};
     if (b.hasForce) forceCols = findColumns(d, f, data, f.forceIdentifier, "force");

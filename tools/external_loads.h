@@ -1,4 +1,4 @@
-// External loads for inverse dynamics: OpenSim's ExternalLoads XML with its
+// External loads for inverse and forward dynamics: OpenSim's ExternalLoads XML with its
 // ExternalForce entries, and the data file (typically a ground-reaction .mot)
 // they read (section 6.5 of the OpenSim reference).
 //
@@ -53,6 +53,16 @@ ExternalLoadsDescription readExternalLoads(const std::string& path);
 ExternalLoadsDescription parseExternalLoads(const std::string& text,
                                             const std::string& pathForMessages);
 
+// Where one external force acts, as model body indices
+// (ModelDescription::bodies; 0 is ground), for code with body poses of its
+// own (the forward tool's tree dynamics).
+struct ExternalLoadApplication {
+  int body = 0;        // applied_to_body
+  int forceFrame = 0;  // force_expressed_in_body (the torque's too)
+  int pointFrame = 0;  // point_expressed_in_body; with hasPoint only
+  bool hasForce = false, hasPoint = false, hasTorque = false;
+};
+
 // The loads bound to a model and their data, ready to apply at any time.
 class ExternalLoads {
  public:
@@ -76,6 +86,7 @@ class ExternalLoads {
   SimTK::Vec3 getForceAtTime(int k, double t) const;
   SimTK::Vec3 getPointAtTime(int k, double t) const;
   SimTK::Vec3 getTorqueAtTime(int k, double t) const;
+  const ExternalLoadApplication& getApplication(int k) const { return forces_[k].where; }
 
  private:
   struct BoundForce {
@@ -83,6 +94,7 @@ class ExternalLoads {
     SimTK::MobilizedBodyIndex body, forceFrame, pointFrame;
     bool hasForce = false, hasPoint = false, hasTorque = false;
     std::array<FunctionPtr, 3> force, point, torque;
+    ExternalLoadApplication where;
   };
   const Model& model_;
   std::vector<BoundForce> forces_;
