@@ -8,6 +8,7 @@
 #include <QLineEdit>
 #include <QSpinBox>
 #include <QTimer>
+#include <cmath>
 #include <cstdio>
 
 #include "app/dialogs/fd_dialog.h"
@@ -16,6 +17,7 @@
 #include "core/io/storage.h"
 #include "core/kinematics/motion_pose.h"
 #include "gui/tool_dialog_support.h"
+#include "tools/forward/forward_dynamics.h"
 
 namespace kinesim::test {
 namespace {
@@ -109,6 +111,36 @@ TEST_F(FDDialogTest, StartsFromTheCurrentPose) {
   EXPECT_EQ(doc.getEndTime(), r.statesDegrees.getTime(r.statesDegrees.getNumRows() - 1));
   EXPECT_EQ(playbackStarts, 1);
   EXPECT_TRUE(waitFor([&] { return doc.getTime() > doc.getStartTime(); }));
+}
+
+// The External loads field: the dialog's run applies the file's loads and
+// gives exactly what the tool gives for the same settings (and not what it
+// gives without them).
+TEST_F(FDDialogTest, ExternalLoadsFromTheFormAreApplied) {
+  dialog_->getFinalTimeBox()->setValue(dialog_->getInitialTimeBox()->value() + 0.1);
+  dialog_->getExternalLoadsEdit()->setText(
+      QString::fromStdString(getSourcePath("tests/data/forward/leg39_loads.xml")));
+  const ForwardSettings settings = dialog_->getSettings();
+  ASSERT_TRUE(clickRunAndWait(*dialog_)) << dialog_->getLastError().toStdString();
+  ASSERT_EQ(dialog_->getLastOutcome(), ToolOutcome::Succeeded)
+      << dialog_->getLastError().toStdString();
+  const Table& mine = dialog_->getResults()->states;
+  const ForwardResults tool = run(settings);
+  ASSERT_EQ(mine.getNumRows(), tool.states.getNumRows());
+  const int last = mine.getNumRows() - 1;
+  const int knee = mine.findColumnIndex(kKnee);
+  ASSERT_GE(knee, 0);
+  EXPECT_EQ(mine.getValue(last, knee), tool.states.getValue(last, knee));
+  ForwardSettings unloaded = settings;
+  unloaded.externalLoadsFile.clear();
+  const ForwardResults without = run(unloaded);
+  std::printf("[ fd loads ] knee at the end: %.6f rad with the loads, %.6f without\n",
+              mine.getValue(last, knee),
+              without.states.getValue(without.states.getNumRows() - 1, knee));
+  EXPECT_GT(std::fabs(mine.getValue(last, knee) -
+                      without.states.getValue(without.states.getNumRows() - 1, knee)),
+            1e-3);
+  EXPECT_FALSE(findLastMessage(*window_->getMessages(), "Applying 3 external force").isEmpty());
 }
 
 // "Start from: Loaded motion at time": the IK motion's pose at 0.2 s, with
