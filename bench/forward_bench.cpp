@@ -55,10 +55,11 @@ std::string makeScratchCopy(const std::string& name) {
 }
 
 void simulate(benchmark::State& st, const std::string& which, ForwardIntegratorMethod method,
-              ForwardFormulation formulation) {
+              ForwardFormulation formulation, const std::string& externalLoads = "") {
   kinesim::ForwardSettings s = kinesim::readForwardSettings(setupPath(which));
   s.integrator = method;
   s.formulation = formulation;
+  s.externalLoadsFile = externalLoads;
   kinesim::OsimReadOptions o;
   o.findMeshes = false;
   o.logWarnings = false;
@@ -100,6 +101,12 @@ void BM_Psoas_RKFeldberg(benchmark::State& st) {
 }
 void BM_Psoas_CVODE(benchmark::State& st) {
   simulate(st, "psoas", ForwardIntegratorMethod::Cvode, ForwardFormulation::Independent);
+}
+// With the three loads of the forward tests (tests/data/forward/
+// leg39_loads.xml): what applying external loads costs per evaluation.
+void BM_Psoas_RKMerson_ExternalLoads(benchmark::State& st) {
+  simulate(st, "psoas", ForwardIntegratorMethod::RungeKuttaMerson, ForwardFormulation::Independent,
+           std::string(KINESIM_SOURCE_DIR) + "/tests/data/forward/leg39_loads.xml");
 }
 void BM_Psoas_RKMerson_FullFormulation(benchmark::State& st) {
   simulate(st, "psoas", ForwardIntegratorMethod::RungeKuttaMerson, ForwardFormulation::Full);
@@ -269,6 +276,7 @@ BENCHMARK(BM_Zero_CVODE)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Psoas_RKMerson)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Psoas_RKFeldberg)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Psoas_CVODE)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Psoas_RKMerson_ExternalLoads)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Psoas_RKMerson_FullFormulation)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_Psoas_WholeRunInProcess)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Psoas_WholeCommand)->Unit(benchmark::kMillisecond)->UseManualTime()->Iterations(10);
