@@ -169,27 +169,21 @@ ExternalLoads::ExternalLoads(const Model& model, const ExternalLoadsDescription&
     w.hasTorque = isGiven(f.torqueIdentifier);
     if (w.hasPoint)
       w.pointFrame = findBody(model, d, f, f.pointExpressedInBody, "point_expressed_in_body");
-    b.body = model.getMobilizedBodyIndex(w.body);
-    b.forceFrame = model.getMobilizedBodyIndex(w.forceFrame);
-    b.pointFrame = model.getMobilizedBodyIndex(w.pointFrame);
-    b.hasForce = w.hasForce;
-    b.hasPoint = w.hasPoint;
-    b.hasTorque = w.hasTorque;
     std::vector<int> used;
     std::array<int, 3> forceCols{}, pointCols{}, torqueCols{};
-    if (b.hasForce) forceCols = findColumns(d, f, data, f.forceIdentifier, "force");
-    if (b.hasPoint) pointCols = findColumns(d, f, data, f.pointIdentifier, "point");
-    if (b.hasTorque) torqueCols = findColumns(d, f, data, f.torqueIdentifier, "torque");
+    if (w.hasForce) forceCols = findColumns(d, f, data, f.forceIdentifier, "force");
+    if (w.hasPoint) pointCols = findColumns(d, f, data, f.pointIdentifier, "point");
+    if (w.hasTorque) torqueCols = findColumns(d, f, data, f.torqueIdentifier, "torque");
     for (int k = 0; k < 3; ++k) {
-      if (b.hasForce) used.push_back(forceCols[k]);
-      if (b.hasPoint) used.push_back(pointCols[k]);
-      if (b.hasTorque) used.push_back(torqueCols[k]);
+      if (w.hasForce) used.push_back(forceCols[k]);
+      if (w.hasPoint) used.push_back(pointCols[k]);
+      if (w.hasTorque) used.push_back(torqueCols[k]);
     }
     checkData(d, data, used);
     for (int k = 0; k < 3; ++k) {
-      if (b.hasForce) b.force[k] = makeTimeFunction(data, forceCols[k]);
-      if (b.hasPoint) b.point[k] = makeTimeFunction(data, pointCols[k]);
-      if (b.hasTorque) b.torque[k] = makeTimeFunction(data, torqueCols[k]);
+      if (w.hasForce) b.force[k] = makeTimeFunction(data, forceCols[k]);
+      if (w.hasPoint) b.point[k] = makeTimeFunction(data, pointCols[k]);
+      if (w.hasTorque) b.torque[k] = makeTimeFunction(data, torqueCols[k]);
     }
     forces_.push_back(std::move(b));
   }
@@ -197,31 +191,31 @@ ExternalLoads::ExternalLoads(const Model& model, const ExternalLoadsDescription&
 
 void ExternalLoads::addInBodyForces(const SimTK::State& s,
                                     SimTK::Vector_<SimTK::SpatialVec>& bodyForces) const {
-  const SimTK::SimbodyMatterSubsystem& matter = model_.getMatter();
   const double t = s.getTime();
   for (const BoundForce& b : forces_) {
-    const SimTK::MobilizedBody& body = matter.getMobilizedBody(b.body);
-    const SimTK::Rotation& R_GF = matter.getMobilizedBody(b.forceFrame).getBodyRotation(s);
-    if (b.hasForce) {
+    const ExternalLoadApplication& w = b.where;
+    const SimTK::MobilizedBody& body = model_.getMobilizedBody(w.body);
+    const SimTK::Rotation& R_GF = model_.getMobilizedBody(w.forceFrame).getBodyRotation(s);
+    if (w.hasForce) {
       const SimTK::Vec3 force_G = R_GF * evaluate(b.force, t);
       SimTK::Vec3 station_B(0);
-      if (b.hasPoint)
-        station_B = matter.getMobilizedBody(b.pointFrame)
+      if (w.hasPoint)
+        station_B = model_.getMobilizedBody(w.pointFrame)
                         .findStationLocationInAnotherBody(s, evaluate(b.point, t), body);
       body.applyForceToBodyPoint(s, station_B, force_G, bodyForces);
     }
-    if (b.hasTorque) body.applyBodyTorque(s, R_GF * evaluate(b.torque, t), bodyForces);
+    if (w.hasTorque) body.applyBodyTorque(s, R_GF * evaluate(b.torque, t), bodyForces);
   }
 }
 
 SimTK::Vec3 ExternalLoads::getForceAtTime(int k, double t) const {
-  return forces_[k].hasForce ? evaluate(forces_[k].force, t) : SimTK::Vec3(0);
+  return forces_[k].where.hasForce ? evaluate(forces_[k].force, t) : SimTK::Vec3(0);
 }
 SimTK::Vec3 ExternalLoads::getPointAtTime(int k, double t) const {
-  return forces_[k].hasPoint ? evaluate(forces_[k].point, t) : SimTK::Vec3(0);
+  return forces_[k].where.hasPoint ? evaluate(forces_[k].point, t) : SimTK::Vec3(0);
 }
 SimTK::Vec3 ExternalLoads::getTorqueAtTime(int k, double t) const {
-  return forces_[k].hasTorque ? evaluate(forces_[k].torque, t) : SimTK::Vec3(0);
+  return forces_[k].where.hasTorque ? evaluate(forces_[k].torque, t) : SimTK::Vec3(0);
 }
 
 ExternalLoads loadExternalLoads(const Model& model, const std::string& path) {

@@ -91,10 +91,8 @@ class ExternalLoads {
  private:
   struct BoundForce {
     std::string name;
-    SimTK::MobilizedBodyIndex body, forceFrame, pointFrame;
-    bool hasForce = false, hasPoint = false, hasTorque = false;
-    std::array<FunctionPtr, 3> force, point, torque;
     ExternalLoadApplication where;
+    std::array<FunctionPtr, 3> force, point, torque;
   };
   const Model& model_;
   std::vector<BoundForce> forces_;
